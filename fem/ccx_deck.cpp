@@ -188,7 +188,9 @@ DeckInfo write_deck(const meshing::Mesh& mesh, const DeckSpec& spec) {
 
   for (std::size_t s = 0; s < spec.load_steps.size(); ++s) {
     o += fmt::format("** Step {}: hub load {}\n", s + 1, real(spec.load_steps[s]));
-    o += "*STEP\n*STATIC\n" + real(spec.initial_increment) + ", 1.0\n";
+    o += "*STEP\n";
+    if (spec.residual_ratio > 0) o += "*CONTROLS, PARAMETERS=FIELD\n" + real(spec.residual_ratio) + "\n";
+    o += "*STATIC\n" + real(s == 0 ? spec.initial_increment : 1.0) + ", 1.0\n";
     const int node = hub_node[spec.hub.loaded_dof], dof = hub_dof[spec.hub.loaded_dof];
     if (spec.hub.displacement_control)
       o += fmt::format("*BOUNDARY\n{}, {}, {}, {}\n", node, dof, dof, real(spec.load_steps[s]));

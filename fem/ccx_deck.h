@@ -45,7 +45,10 @@ struct DeckSpec {
   std::vector<std::string> symmetry_x_sets;  // node sets with u_x = 0 only
   RigidHub hub;
   std::vector<double> load_steps;          // hub load per *STATIC step (cumulative value, not increment)
-  double initial_increment = 1.0;          // fraction of a step
+  double initial_increment = 1.0;          // first increment, fraction of step 1 (later steps start at 1)
+  // ccx's R_n^alpha (*CONTROLS, PARAMETERS=FIELD): largest residual force / average force that
+  // ends the Newton iterations; 0 keeps ccx's default (0.005).
+  double residual_ratio = 0;
   std::vector<std::string> displacement_sets;  // U per node at each step end
   std::vector<std::string> reaction_sets;  // RF per node ("forces") and totals ("total force") at each step end
   bool contact_output = true;              // CSTR per slave node (expanded node ids)

@@ -7,11 +7,20 @@ namespace gearval::fem {
 
 enum class Plane { stress, strain };
 enum class ContactFormulation { node_to_surface, surface_to_surface };
+// Which tooth edges carry contact: the involute only, or fillet + involute + tip land (a loaded
+// tip corner near the zone switches slides past the end of an involute-only surface).
+enum class ContactExtent { involute, tooth };
+// Which gear is the slave of a pair (node-to-surface is not symmetric): always one gear, or per
+// pair the gear whose tip is nearer the contact point, so the convex tip corner is a slave node
+// pressing on the other gear's smooth flank instead of a master corner that slave nodes slip off.
+enum class SlaveChoice { tip_side, pinion, wheel };
 
 struct FemSettings {
   Plane plane = Plane::stress;  // plane stress with thickness b (most TVMS papers), or strain
   bool contact_auto = true;     // formulation from the element order (fem.md §2) ...
   ContactFormulation contact = ContactFormulation::node_to_surface;  // ... or this one
+  ContactExtent contact_extent = ContactExtent::tooth;
+  SlaveChoice slave = SlaveChoice::tip_side;
   // Penalty K = penalty_factor * E / h [Pa/m], h the mean element-edge length on the drive
   // flanks: a stiffness relative to the contact elements' own, so it scales with refinement.
   double penalty_factor = 10.0;
@@ -21,6 +30,11 @@ struct FemSettings {
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)
   double timeout = 900;   // wall-clock limit per ccx solve [s]
   double tangent_step = 0.1;  // tangent stiffness from extra steps at (1 -/+ this) T
+  // ccx's Newton stopping ratio R_n^alpha (largest residual / average nodal force). ccx's 0.005
+  // stalls at a residual floor of ~1e-5 of the contact force in a few contact states (the
+  // iterations repeat the same correction): fem/README.md, "Solver tolerance".
+  double residual_ratio = 0.05;
+  double first_increment = 0.25;  // first load increment, fraction of step 1
 };
 
 }  // namespace gearval::fem

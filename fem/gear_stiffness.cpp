@@ -99,6 +99,31 @@ double angle_between(double ax, double ay, double bx, double by) {
 
 }  // namespace
 
+// The surface a pair's contact uses on one gear: the involute alone, or the drive-side fillet,
+// involute and tip land joined (named "<gear>_contact_<pair>", added to the mesh).
+std::string contact_surface(Mesh& m, ContactExtent extent, const std::string& gear, int pair,
+                            const std::string& flank) {
+  if (extent == ContactExtent::involute) return flank;
+  const std::string name = fmt::format("{}_contact_{}", gear, pair);
+  auto& faces = m.surfaces[name];
+  faces.clear();
+  for (const auto& part : {fmt::format("{}_root_{}", gear, pair), flank, fmt::format("{}_tip_{}", gear, pair)}) {
+    auto it = m.surfaces.find(part);
+    if (it == m.surfaces.end() || it->second.empty())
+      throw InputError(fmt::format("mesh lacks surface '{}' for contact_extent = tooth", part));
+    faces.insert(faces.end(), it->second.begin(), it->second.end());
+  }
+  return name;
+}
+
+// tip_side slave rule: is the contact point (along the line of action) nearer the wheel's tip
+// than the pinion's? Out-of-contact pairs extrapolate (the next pair to enter is at the wheel tip).
+bool tip_nearer_wheel(const analytic::GearPair& pair, const analytic::PairContact& k) {
+  const double to_pinion_tip = pair.pinion().base_radius * (pair.pinion().tip_roll - k.roll_pinion);
+  const double to_wheel_tip = pair.wheel().base_radius * (pair.wheel().tip_roll - k.roll_wheel);
+  return to_wheel_tip < to_pinion_tip;
+}
+
 ContactFormulation contact_formulation(const Case& c) {
   return c.fem.contact_auto ? contact_for_order(quadratic(c.mesh.element)) : c.fem.contact;
 }
@@ -144,30 +169,45 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   std::set<int> drive_nodes;
   std::map<int, int> slave_node_pair, slave_element_pair;  // 2-D node / element -> index in model.pairs
   bool touching = false;  // some drive-flank pair touches in the initial geometry
+  std::vector<std::string> slave_surface(model.pairs.size());
   for (std::size_t i = 0; i < model.pairs.size(); ++i) {
     const auto& p = model.pairs[i];
-    spec.contacts.push_back({p.pinion_surface, p.wheel_surface});
-    for (const auto* name : {&p.pinion_surface, &p.wheel_surface}) {
-      auto it = mesh.surfaces.find(*name);
-      if (it == mesh.surfaces.end())
-        throw InputError(fmt::format("{}: mesh lacks contact surface '{}'", rq.name, *name));
-      for (const auto& f : it->second) {
+    const auto& flank = [&](const std::string& name) -> const std::vector<meshing::Face>& {
+      auto it = mesh.surfaces.find(name);
+      if (it == mesh.surfaces.end() || it->second.empty())
+        throw InputError(fmt::format("{}: mesh lacks contact surface '{}'", rq.name, name));
+      return it->second;
+    };
+    // The penalty scale h: involute edges only, whatever the contact extent.
+    for (const auto* name : {&p.pinion_surface, &p.wheel_surface})
+      for (const auto& f : flank(*name)) {
         const auto& e = mesh.elements.at(f.element - 1);
         const auto en = edge_nodes(e.type, f.face);
         const auto& A = mesh.nodes.at(e.nodes[en.a] - 1);
         const auto& B = mesh.nodes.at(e.nodes[en.b] - 1);
         edge_sum += std::hypot(B.x - A.x, B.y - A.y);
         ++edge_count;
+      }
+    const std::string pin = contact_surface(mesh, c.fem.contact_extent, "pinion", p.pair, p.pinion_surface);
+    const std::string whl = contact_surface(mesh, c.fem.contact_extent, "wheel", p.pair, p.wheel_surface);
+    const bool wheel_slave = c.fem.slave == SlaveChoice::wheel ||
+                             (c.fem.slave == SlaveChoice::tip_side && tip_nearer_wheel(pair, p.kinematics));
+    slave_surface[i] = wheel_slave ? whl : pin;
+    spec.contacts.push_back({slave_surface[i], wheel_slave ? pin : whl});
+    for (const auto* name : {&pin, &whl})
+      for (const auto& f : mesh.surfaces.at(*name)) {
+        const auto& e = mesh.elements.at(f.element - 1);
+        const auto en = edge_nodes(e.type, f.face);
         for (int k : {en.a, en.b, en.mid})
           if (k >= 0) {
             drive_nodes.insert(e.nodes[k]);
-            if (name == &p.pinion_surface) slave_node_pair[e.nodes[k]] = static_cast<int>(i);
+            if (*name == slave_surface[i]) slave_node_pair[e.nodes[k]] = static_cast<int>(i);
           }
-        if (name == &p.pinion_surface) slave_element_pair[f.element] = static_cast<int>(i);
+        if (*name == slave_surface[i]) slave_element_pair[f.element] = static_cast<int>(i);
       }
-    }
     PairResult pr;
     pr.pair = p.pair;
+    pr.slave = wheel_slave ? "wheel" : "pinion";
     pr.in_contact_theory = p.in_contact;
     pr.initial_gap = p.in_contact ? p.gap : std::numeric_limits<double>::quiet_NaN();
     // Healthy flanks must touch (gap 0); worn ones must show exactly the wear gap the mesher
@@ -250,6 +290,8 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   spec.fixed_sets = {"wheel_bore"};
   spec.hub = {"pinion_bore", model.pinion_centre[0], model.pinion_centre[1], 2, false};
   spec.load_steps = {(1 - s) * T, T, (1 + s) * T};
+  spec.initial_increment = c.fem.first_increment;
+  spec.residual_ratio = c.fem.residual_ratio;
   spec.reaction_sets = {"wheel_bore"};
   spec.contact_output = true;
   const DeckInfo deck = write_deck(mesh, spec);
@@ -339,9 +381,6 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   if (std::abs(r.torque_balance_error) > reaction_tolerance)
     r.check_failures.push_back(
         fmt::format("wheel-bore moment about the pinion centre {:+.3f} % off -T", 100 * r.torque_balance_error));
-  if (std::abs(r.reaction_error) > reaction_tolerance)
-    r.check_failures.push_back(fmt::format("wheel-bore reaction along the line of action {:+.3f} % off T/r_b1",
-                                           100 * r.reaction_error));
   if (r.reaction_angle > 2 * reaction_tolerance)
     r.warnings.push_back(fmt::format("wheel-bore reaction {:.2e} rad off the line of action", r.reaction_angle));
   if (r.max_initial_gap > gap_tolerance)
@@ -377,7 +416,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     }
     std::map<int, double> edge_len;
     for (const auto& p : model.pairs)
-      for (const auto& f : mesh.surfaces.at(p.pinion_surface)) {
+      for (const auto& f : mesh.surfaces.at(slave_surface[&p - model.pairs.data()])) {
         const auto& e = mesh.elements.at(f.element - 1);
         const auto en = edge_nodes(e.type, f.face);
         const Point A = P(e.nodes[en.a]), B = P(e.nodes[en.b]);
@@ -399,7 +438,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       a.second += 1;
     }
     std::vector<std::map<int, double>> trib;
-    for (const auto& p : model.pairs) trib.push_back(tributary(mesh, mesh.surfaces.at(p.pinion_surface)));
+    for (const auto& name : slave_surface) trib.push_back(tributary(mesh, mesh.surfaces.at(name)));
     for (const auto& [node, a] : p2d) {
       auto it = slave_node_pair.find(node);
       const double p = a.first / a.second;
@@ -407,8 +446,24 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       r.pairs[it->second].force += p * trib[it->second][node] * c.gear.face_width;
     }
   }
+  bool off_path = false;  // a pair carries load outside its kinematic contact (tip corner)
   for (const auto& p : r.pairs)
-    if (p.force > loaded_fraction * F) ++r.loaded_pairs;
+    if (p.force > loaded_fraction * F) {
+      ++r.loaded_pairs;
+      off_path = off_path || !p.in_contact_theory;
+    }
+  // T / r_b1 along the line of action holds only while every contact lies on it. A loaded tip
+  // corner beyond the kinematic path pushes along the other flank's normal there, which is off
+  // the line of action, so the reaction differs (measured up to 1.3 %); the torque-path check
+  // above stays exact and is the equilibrium check for those positions.
+  if (std::abs(r.reaction_error) > reaction_tolerance) {
+    const std::string what = fmt::format("wheel-bore reaction along the line of action {:+.3f} % off T/r_b1",
+                                         100 * r.reaction_error);
+    if (off_path)
+      r.warnings.push_back(what + " (a pair outside its kinematic contact carries load: not a check)");
+    else
+      r.check_failures.push_back(what);
+  }
   r.zone_fe = r.loaded_pairs >= 2 ? "DTP" : "STP";  // spelled like analytic::zone_name
   if (r.loaded_pairs == 0) r.check_failures.push_back("no tooth pair carries contact force");
   return r;

@@ -1,9 +1,11 @@
 // FE mesh stiffness of a spur gear pair at one pinion rotation (CalculiX, 2-D).
 //
 // Model (fem.md §2-3): wheel bore fixed; pinion bore a *RIGID BODY whose ROT node carries the
-// pinion torque; frictionless penalty contact on the drive flanks of every tooth pair that can
-// touch (pinion flank = slave). The drive flanks touch in the initial geometry (the mesher puts a
-// node of both flanks on the kinematic contact point), so theta_1 is measured from touching.
+// pinion torque; frictionless penalty contact between the teeth of every pair that can touch
+// (fem.contact_extent: drive-side fillet + involute + tip land by default; fem.slave: the gear
+// whose tip is nearer the contact is the slave by default). The drive flanks touch in the initial
+// geometry (the mesher puts a node of both flanks on the kinematic contact point), so theta_1 is
+// measured from touching.
 // Three static load steps (1 - s) T, T, (1 + s) T in one job:
 //   secant  k   = T / (r_b1^2 theta_1(T))                              [N/m]
 //   tangent k_t = 2 s T / (r_b1^2 (theta_1((1+s)T) - theta_1((1-s)T)))  [N/m]
@@ -11,7 +13,9 @@
 //
 // Sanity checks on every solve (failures are listed in PositionResult::check_failures):
 //   * wheel-bore reaction along the line of action, -RF . d = T / r_b1 within 0.5 % (its angle
-//     to d is reported: tip-corner contact near the switches turns it by a few mrad);
+//     to d is reported: tip-corner contact near the switches turns it by a few mrad). Only a
+//     warning where a pair outside its kinematic contact carries load: that contact pushes off
+//     the line of action, and the torque-path check is the exact one there;
 //   * load steps consistent: 0 < theta_1((1-s)T) < theta_1(T) < theta_1((1+s)T), and the secant
 //     stiffness at (1-s)T within 10 % of k (catches steps ending on a wrong contact state);
 //   * torque path: the wheel-bore reactions' moment about the pinion centre is -T within 0.5 %
@@ -24,8 +28,10 @@
 #include <string>
 #include <vector>
 
+#include "analytic/gear_geometry.h"
 #include "analytic/wear_state.h"
 #include "fem/fem_settings.h"
+#include "meshing/mesh_model.h"
 #include "meshing/mesh_settings.h"
 
 namespace gearval {
@@ -48,6 +54,7 @@ struct PairResult {
   bool in_contact_theory = false;
   double initial_gap = 0;   // measured by the mesher at X_j, > 0 gap [m] (NaN if not in contact)
   double force = 0;         // normal contact force at T from the slave-side pressures [N]
+  std::string slave;        // "pinion" or "wheel": the slave side of this pair's contact
 };
 
 struct PositionResult {
@@ -86,5 +93,14 @@ ContactFormulation contact_formulation(const Case& c);
 // Positions of one mesh period for a sweep of n positions [rad]: a uniform grid of n - 4 points
 // plus points just inside and outside both zone switches (n < 5: uniform only).
 std::vector<double> period_positions(const analytic::GearPair& pair, int n);
+
+// Contact set-up, exposed for tests. The surface one gear's side of pair `pair` uses: `flank`
+// (the involute) alone, or "<gear>_root_<pair>" + flank + "<gear>_tip_<pair>" joined into a new
+// mesh surface "<gear>_contact_<pair>" (InputError if a part is missing). Returns its name.
+std::string contact_surface(meshing::Mesh& m, ContactExtent extent, const std::string& gear, int pair,
+                            const std::string& flank);
+// fem.slave = tip_side: is the pair's contact point (along the line of action; extrapolated for
+// pairs out of contact) nearer the wheel's tip than the pinion's?
+bool tip_nearer_wheel(const analytic::GearPair& pair, const analytic::PairContact& k);
 
 }  // namespace gearval::fem

@@ -256,6 +256,21 @@ std::vector<CaseKey> build_schema() {
                          c.fem.contact = v == "surface_to_surface" ? ContactFormulation::surface_to_surface
                                                                    : ContactFormulation::node_to_surface;
                        }));
+    s.push_back(choice("fem.contact_extent", "tooth",
+                       "edges that carry contact: tooth (drive-side fillet + involute + tip land) or "
+                       "involute only",
+                       {"tooth", "involute"}, [](Case& c, const std::string& v) {
+                         c.fem.contact_extent = v == "tooth" ? fem::ContactExtent::tooth
+                                                             : fem::ContactExtent::involute;
+                       }));
+    s.push_back(choice("fem.slave", "tip_side",
+                       "slave gear of each contact pair: tip_side (the gear whose tip is nearer the "
+                       "contact point, so tip corners are slave nodes), pinion or wheel",
+                       {"tip_side", "pinion", "wheel"}, [](Case& c, const std::string& v) {
+                         c.fem.slave = v == "tip_side" ? fem::SlaveChoice::tip_side
+                                       : v == "pinion" ? fem::SlaveChoice::pinion
+                                                       : fem::SlaveChoice::wheel;
+                       }));
     s.push_back(real("fem.penalty_factor", 10, "contact penalty K = factor E / h_flank", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
     s.push_back(integer("fem.level", 2, "mesh level of FE solves: 2 = coarsest with GCI <= 1 % at all sentinels (chen2021_c025, "
@@ -268,6 +283,12 @@ std::vector<CaseKey> build_schema() {
                         [](Case& c, long long v) { c.fem.threads = static_cast<int>(v); }));
     s.push_back(real("fem.timeout_s", 900, "wall-clock limit per ccx solve", "s", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.timeout = v; }));
+    s.push_back(real("fem.residual_ratio", 0.05,
+                     "ccx Newton stopping ratio R_n (largest residual / average force); ccx's own "
+                     "default is 0.005", "", 1, 0, 1,
+                     [](Case& c, double v) { c.fem.residual_ratio = v; }));
+    s.push_back(real("fem.first_increment", 0.25, "first load increment, fraction of step 1", "", 1, 0, 1,
+                     [](Case& c, double v) { c.fem.first_increment = v; }));
     s.push_back(real("fem.tangent_step", 0.1, "tangent stiffness from extra steps at (1 -/+ step) T", "", 1, 0,
                      0.5, [](Case& c, double v) { c.fem.tangent_step = v; }));
     CaseKey states;  // campaigns solve the FE reference at these wear states (Table 2's by default)

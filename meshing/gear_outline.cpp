@@ -253,9 +253,15 @@ GearOutline build_outline(const OutlineSpec& spec) {
       }
       out.curves.push_back(std::move(c));
     }
-    // Tip arc, whole.
+    // Tip arc, whole. Teeth with a contact surface name their tip land and drive-side root
+    // too: fem/ may extend contact over them (tip-corner contact near the zone switches).
+    const bool surfaced = contains(spec.surface_labels, label);
+    const std::size_t tip_first = out.curves.size();
     add_arcs(out.curves, CurveRole::tip, label, fine, C, g.tip_radius, ang - tp.tip_angle(),
              ang + upper_tip_angle, spacing);
+    if (surfaced)
+      for (std::size_t i = tip_first; i < out.curves.size(); ++i)
+        out.curves[i].surface = fmt::format("{}_tip_{}", spec.name, label);
     // Drive flank (upper involute) from the tip down, split at the requested rolls.
     {
       std::vector<double> cuts = {xi_top};
@@ -290,6 +296,7 @@ GearOutline build_outline(const OutlineSpec& spec) {
       c.tooth = label;
       c.fine = fine;
       c.role = seg.kind == analytic::SegmentKind::fillet ? CurveRole::fillet : CurveRole::straight_root;
+      if (surfaced) c.surface = fmt::format("{}_root_{}", spec.name, label);
       if (seg.kind == analytic::SegmentKind::fillet)
         c.exact = [&tp, glob](double nu) { return glob(tp.fillet(nu)); };
       else

@@ -20,7 +20,9 @@
 //   surfaces      "pinion_bore", "wheel_bore"             (bore edges, for plotting/coupling)
 //                 ContactPair::pinion_surface / wheel_surface, e.g. "pinion_flank_1": element
 //                 edges (Face) on the involute part of one drive flank (fillet excluded), listed
-//                 from the root towards the tip.
+//                 from the root towards the tip; "<gear>_root_<j>" and "<gear>_tip_<j>": the
+//                 drive-side fillet (or straight root) and the tip land of the same tooth (fem/
+//                 may join them to the flank for tip-corner contact).
 // Elements are counter-clockwise in CalculiX order. For quad4/quad8 requests the mesh is
 // quad-dominant: a few tri3/tri6 elements may remain (check Element::type per element).
 #pragma once

@@ -69,6 +69,18 @@ TEST_CASE("Deck: units header, plane element names, hub nodes max+1/max+2, steps
     std::string field;
     while (std::getline(ls, field, ',')) CHECK(field.size() <= 20);
   }
+  // No *CONTROLS unless asked: ccx's own Newton tolerance.
+  CHECK(count(d.text, "*CONTROLS") == 0);
+  {
+    auto c = basic_spec();
+    c.residual_ratio = 0.05;
+    c.initial_increment = 0.25;
+    const std::string t = write_deck(m, c).text;
+    // R_n^alpha in every step (ccx reads it per step); the first increment only in step 1.
+    CHECK(count(t, "*CONTROLS, PARAMETERS=FIELD\n5.000000000000e-02\n*STATIC\n") == 3);
+    CHECK(count(t, "*STATIC\n2.500000000000e-01, 1.0\n") == 1);
+    CHECK(count(t, "*STATIC\n1.000000000000e+00, 1.0\n") == 2);
+  }
   // Plane strain option.
   auto s = basic_spec();
   s.plane = Plane::strain;

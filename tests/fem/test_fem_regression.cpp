@@ -25,7 +25,7 @@ TEST_CASE("FE regression against gold values (chen2021_c025, level 0)", "[fem][r
   // Same positions and level as tests/fem/gold/regenerate.sh.
   const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + GEARVAL_SOURCE_DIR +
                           "/cases/chen2021_c025.toml --out " + out.string() +
-                          " --theta 0,0.10805,0.21611,0.30440 --level 0 -j 1 > " + (out.string() + ".log") + " 2>&1";
+                          " --theta 0,0.10805,0.21611,0.30440,0.38485 --level 0 -j 1 > " + (out.string() + ".log") + " 2>&1";
   const int rc = std::system(cmd.c_str());
   INFO("command: " << cmd);
   REQUIRE(rc == 0);

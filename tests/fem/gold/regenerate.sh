@@ -14,7 +14,7 @@ gearval=${GEARVAL:-$root/build/harness/gearval}
 gold=$here/chen2021_c025_L0.csv
 cand=$here/candidate
 # Keep these in sync with tests/fem/test_fem_regression.cpp.
-thetas=0,0.10805,0.21611,0.30440
+thetas=0,0.10805,0.21611,0.30440,0.38485
 level=0
 if [ "${1:-}" = "--approve" ]; then
   [ -f "$cand/tvms_fem.csv" ] || { echo "no candidate: run without --approve first" >&2; exit 2; }

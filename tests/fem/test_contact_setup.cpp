@@ -1,0 +1,93 @@
+// Contact set-up of the gear-pair solve (fem/gear_stiffness.h): which edges carry contact and
+// which gear is the slave. No ccx needed: meshes at level 0 only.
+#include <catch2/catch.hpp>
+#include <fmt/format.h>
+
+#include <cmath>
+#include <set>
+
+#include "analytic/gear_geometry.h"
+#include "fem/ccx_deck.h"
+#include "fem/gear_stiffness.h"
+#include "meshing/gear_pair_mesh.h"
+#include "util/error.h"
+
+using namespace gearval;
+using namespace gearval::fem;
+
+namespace {
+meshing::GearPairModel table1_mesh(double theta) {
+  meshing::MeshRequest r;
+  r.theta = theta;
+  r.settings.level = 0;
+  return meshing::build_gear_pair_mesh(analytic::GearPairParameters{}, r, "test");
+}
+}  // namespace
+
+TEST_CASE("Contact extent: tooth joins drive-side fillet, involute and tip land; involute is the flank",
+          "[fem][contact]") {
+  auto model = table1_mesh(0.05);
+  auto& m = model.mesh;
+  for (const char* gear : {"pinion", "wheel"})
+    for (int j = -1; j <= 1; ++j) {
+      const std::string flank = fmt::format("{}_flank_{}", gear, j);
+      INFO(flank);
+      CHECK(contact_surface(m, ContactExtent::involute, gear, j, flank) == flank);
+      const std::string joined = contact_surface(m, ContactExtent::tooth, gear, j, flank);
+      CHECK(joined == fmt::format("{}_contact_{}", gear, j));
+      const auto& root = m.surfaces.at(fmt::format("{}_root_{}", gear, j));
+      const auto& tip = m.surfaces.at(fmt::format("{}_tip_{}", gear, j));
+      REQUIRE(!root.empty());
+      REQUIRE(!tip.empty());
+      const auto& all = m.surfaces.at(joined);
+      CHECK(all.size() == root.size() + m.surfaces.at(flank).size() + tip.size());
+      // No edge twice, and all edges of one gear.
+      std::set<std::pair<int, int>> seen;
+      const int body = std::string(gear) == "pinion" ? 0 : 1;
+      for (const auto& f : all) {
+        CHECK(seen.insert({f.element, f.face}).second);
+        CHECK(m.elements.at(f.element - 1).body == body);
+      }
+      // The tip land lies on the tip circle, the root part inside the involute start.
+      const auto& g = std::string(gear) == "pinion" ? analytic::GearPair({}).pinion() : analytic::GearPair({}).wheel();
+      const auto& centre = body == 0 ? model.pinion_centre : model.wheel_centre;
+      for (const auto& f : tip) {
+        const auto& e = m.elements.at(f.element - 1);
+        const auto en = edge_nodes(e.type, f.face);
+        const auto& a = m.nodes.at(e.nodes[en.a] - 1);
+        CHECK(std::hypot(a.x - centre[0], a.y - centre[1]) == Approx(g.tip_radius).epsilon(1e-9));
+      }
+    }
+  // Building it twice replaces, not appends.
+  const std::size_t n = m.surfaces.at("pinion_contact_0").size();
+  contact_surface(m, ContactExtent::tooth, "pinion", 0, "pinion_flank_0");
+  CHECK(m.surfaces.at("pinion_contact_0").size() == n);
+  m.surfaces.erase("wheel_tip_1");
+  CHECK_THROWS_AS(contact_surface(m, ContactExtent::tooth, "wheel", 1, "wheel_flank_1"), InputError);
+}
+
+TEST_CASE("tip_side slave: the gear whose tip is nearer the contact point", "[fem][contact]") {
+  const analytic::GearPair pair({});
+  // theta = 0: pair 0 enters at the wheel tip, pair 1 leaves at the pinion tip, pair -1 is
+  // still before the wheel-tip end of the path.
+  CHECK(tip_nearer_wheel(pair, pair.pair_contact(0.0, 0)));
+  CHECK(!tip_nearer_wheel(pair, pair.pair_contact(0.0, 1)));
+  CHECK(tip_nearer_wheel(pair, pair.pair_contact(0.0, -1)));
+  // Along pair 0's path the choice flips once, where the distances to both tips are equal.
+  const double rb1 = pair.pinion().base_radius, rb2 = pair.wheel().base_radius;
+  int flips = 0;
+  bool last = true;
+  for (int i = 0; i <= 200; ++i) {
+    const double theta = i * pair.contact_ratio() * pair.mesh_period() / 200;
+    const auto k = pair.pair_contact(theta, 0);
+    const bool w = tip_nearer_wheel(pair, k);
+    if (w != last) {
+      ++flips;
+      CHECK(rb1 * (pair.pinion().tip_roll - k.roll_pinion) ==
+            Approx(rb2 * (pair.wheel().tip_roll - k.roll_wheel)).margin(0.02 * pair.line_of_action_length()));
+    }
+    last = w;
+  }
+  CHECK(flips == 1);
+  CHECK(!last);  // ends at the pinion tip
+}
