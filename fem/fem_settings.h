@@ -34,7 +34,7 @@ struct FemSettings {
   // stalls at a residual floor of ~1e-5 of the contact force in a few contact states (the
   // iterations repeat the same correction): fem/README.md, "Solver tolerance".
   double residual_ratio = 0.05;
-  double first_increment = 0.25;  // first load increment, fraction of step 1
+  double first_increment = 0.5;  // first load increment, fraction of step 1 (fem/README.md)
 };
 
 }  // namespace gearval::fem

@@ -354,7 +354,8 @@ void assemble_case(const JobCache& cache, const Plan& plan, const std::vector<Jo
 
 // compare -> report -> gate on the assembled case directory; returns the gate's exit code
 // (0 pass, 1 fail) or 3 if a stage itself failed. Stage logs go to DIR/<case>/logs/.
-int post_process(const fs::path& case_file, const fs::path& tolerances, const fs::path& dir) {
+int post_process(const fs::path& case_file, const fs::path& tolerances, const fs::path& dir,
+                 std::string* gate_word) {
   const fs::path self = self_executable();
   fs::create_directories(dir / "logs");
   struct Stage {
@@ -371,6 +372,7 @@ int post_process(const fs::path& case_file, const fs::path& tolerances, const fs
     if (std::string(st.name) == "gate" && tolerances.empty()) {
       std::cerr << fmt::format("campaign: {}: no tolerance file next to the case: not gated\n",
                                dir.filename().string());
+      *gate_word = "none";
       return 0;
     }
     ProcessSpec spec;
@@ -386,7 +388,11 @@ int post_process(const fs::path& case_file, const fs::path& tolerances, const fs
       return 3;
     }
     if (std::string(st.name) == "gate") {
-      std::cerr << read_file(spec.stdout_path);
+      const std::string log = read_file(spec.stdout_path);
+      std::cerr << log;
+      // Exit 1 covers FAIL and INCONCLUSIVE: the summary shows the word the gate printed.
+      const auto at = log.rfind("Gate ");
+      if (at != std::string::npos) *gate_word = log.substr(at + 5, log.find(':', at) - at - 5);
       return r.exit_code;
     }
   }
@@ -414,9 +420,10 @@ int run_campaign(const CampaignOptions& o) {
     for (std::size_t i = 0; i < plan.jobs.size(); ++i)
       if (plan.jobs[i].case_name == name) ++n[outcomes[i].status], ++total;
     assemble_case(cache, plan, outcomes, name, o.out / name);
+    std::string gate = "ERROR";
     const int verdict = post_process(fs::absolute(o.out / "cases" / (name + ".toml")),
-                                     plan.tolerances.at(name), o.out / name);
-    const char* gate = verdict == 0 ? "PASS" : verdict == 1 ? "FAIL" : "ERROR";
+                                     plan.tolerances.at(name), o.out / name, &gate);
+    if (verdict == 3) gate = "ERROR";
     rows.push_back(fmt::format("{:<20} {:>6} {:>6} {:>7} {:>7}  {}", name, total, n[JobStatus::done],
                                n[JobStatus::cached], n[JobStatus::failed], gate));
     if (n[JobStatus::failed] || verdict == 3) exit_code = 3;
@@ -426,7 +433,7 @@ int run_campaign(const CampaignOptions& o) {
                            "failed", "gate");
   for (const auto& r : rows) std::cout << r << "\n";
   std::cout << (exit_code == 0   ? std::string("Campaign OK.\n")
-                : exit_code == 1 ? std::string("Campaign finished: gate FAILED.\n")
+                : exit_code == 1 ? std::string("Campaign finished: gate did not pass (FAIL or INCONCLUSIVE).\n")
                                  : fmt::format("Campaign finished with failed jobs or stages (see "
                                                "{}/<case>/failed_jobs.json and logs/).\n",
                                                o.out.string()));

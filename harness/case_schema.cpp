@@ -287,7 +287,7 @@ std::vector<CaseKey> build_schema() {
                      "ccx Newton stopping ratio R_n (largest residual / average force); ccx's own "
                      "default is 0.005", "", 1, 0, 1,
                      [](Case& c, double v) { c.fem.residual_ratio = v; }));
-    s.push_back(real("fem.first_increment", 0.25, "first load increment, fraction of step 1", "", 1, 0, 1,
+    s.push_back(real("fem.first_increment", 0.5, "first load increment, fraction of step 1", "", 1, 0, 1,
                      [](Case& c, double v) { c.fem.first_increment = v; }));
     s.push_back(real("fem.tangent_step", 0.1, "tangent stiffness from extra steps at (1 -/+ step) T", "", 1, 0,
                      0.5, [](Case& c, double v) { c.fem.tangent_step = v; }));

@@ -15,6 +15,10 @@ campaign() { local rc=0; "$gearval" campaign "$@" || rc=$?; [ "$rc" -le 1 ] || r
 echo "== uninterrupted run"
 campaign "$case" --out "$work/a" "${small[@]}" > "$work/a.log" 2>&1
 total=$("$gearval" campaign "$case" --out "$work/dry" "${small[@]}" --dry-run | tail -n 1 | awk '{print $1}')
+# The summary's gate column is the gate's own verdict word (FAIL and INCONCLUSIVE both exit 1).
+word=$(grep -o '^Gate [A-Z]*' "$work/a/chen2021/logs/gate.log" | awk '{print $2}')
+grep -Eq "^chen2021 .* $word\$" "$work/a.log" ||
+  { echo "FAIL: campaign summary does not show the gate verdict '$word'"; tail -n 5 "$work/a.log"; exit 1; }
 
 echo "== run killed with SIGKILL after the first finished job, then resumed"
 "$gearval" campaign "$case" --out "$work/b" "${small[@]}" > "$work/b1.log" 2>&1 &

@@ -8,7 +8,13 @@ add_dependencies(test_report_cli gearval)
 add_test(NAME report_script_on_fixture
   COMMAND ${GEARVAL_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_make_report.py $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR})
 set_tests_properties(report_script_on_fixture PROPERTIES LABELS regression)
-# The release gate on the shipped Table 1 results (reports/results/chen2021, real FE and wear runs).
+# The shipped Table 1 results (reports/results/chen2021, real FE and wear runs) still reproduce
+# and give their recorded gate verdict (always on).
+add_test(NAME gate_chen2021_recorded
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/gate_shipped.sh $<TARGET_FILE:gearval> ${GEARVAL_PYTHON}
+          ${PROJECT_SOURCE_DIR} chen2021 --recorded)
+set_tests_properties(gate_chen2021_recorded PROPERTIES LABELS gate)
+# The release gate on the shipped Table 1 results.
 # Strict (passes only on a PASS verdict). The shipped results FAIL it today (see their
 # discussion.md), so it is opt-in: -DGEARVAL_RELEASE_GATE=ON, then `ctest -L gate`.
 option(GEARVAL_RELEASE_GATE "CTest runs the Table 2 release gate on the shipped results" OFF)
