@@ -89,11 +89,12 @@ struct FeRow {
 };
 
 // tvms_fem.csv; where a position was solved at several mesh levels the finest (highest) is used.
-std::map<double, std::vector<FeRow>> read_fem(const fs::path& file) {
+// k_column: which FE stiffness definition is compared (secant k_N_per_m or tangent).
+std::map<double, std::vector<FeRow>> read_fem(const fs::path& file, const std::string& k_column) {
   const std::string origin = file.string();
   const CsvData d = parse_csv(need_file(file, "run `gearval fem CASE --out DIR` first"), origin);
   const int c_cyc = need_column(d, "cycles", origin), c_th = need_column(d, "theta_rad", origin),
-            c_k = need_column(d, "k_N_per_m", origin), c_zt = need_column(d, "zone_theory", origin),
+            c_k = need_column(d, k_column, origin), c_zt = need_column(d, "zone_theory", origin),
             c_zf = need_column(d, "zone_fe", origin);
   const int c_lv = d.column("level"), c_chk = d.column("checks");
   std::map<std::pair<double, double>, FeRow> best;
@@ -234,6 +235,7 @@ nlohmann::ordered_json num(double x) {
 
 struct CompareOptions {
   std::string case_file, out, fem, convergence, wear_profile, zones = "theory";
+  std::string fe_stiffness = "secant";  // secant T / (r_b1^2 theta_1) or tangent dT / (r_b1^2 dtheta_1)
   int points = 0;
 };
 
@@ -256,7 +258,7 @@ void run_compare(const CompareOptions& o) {
       o.wear_profile.empty() ? locate(out, "wear", "wear_profile.csv") : fs::path(o.wear_profile);
   const int dense = o.points > 0 ? o.points : c.tvms.points_per_period;
 
-  const auto fem = read_fem(fem_file);
+  const auto fem = read_fem(fem_file, o.fe_stiffness == "tangent" ? "k_tangent_N_per_m" : "k_N_per_m");
   const auto wear = read_wear_profiles(wear_file);
   const auto sentinels = read_convergence(conv_file, pair);
 
@@ -312,7 +314,7 @@ void run_compare(const CompareOptions& o) {
   }
 
   // 2. Tables.
-  CsvTable table({"cycles", "zones", "fe_points", "points_stp", "points_dtp", "max_diff_stp_pct",
+  CsvTable table({"cycles", "zones", "fe_stiffness", "fe_points", "points_stp", "points_dtp", "max_diff_stp_pct",
                   "u_max_diff_stp_pct", "paper_max_diff_stp_pct", "theta_max_stp_rad", "max_diff_dtp_pct",
                   "u_max_diff_dtp_pct", "paper_max_diff_dtp_pct", "theta_max_dtp_rad", "mean_diff_of_means_pct",
                   "u_mean_diff_of_means_pct", "mean_pointwise_diff_pct", "u_mean_pointwise_diff_pct",
@@ -326,6 +328,7 @@ void run_compare(const CompareOptions& o) {
   js["case_file"] = fs::absolute(o.case_file).lexically_normal().string();
   js["mesh_period_rad"] = period;
   js["zones"] = reports::to_string(zones);
+  js["fe_stiffness"] = o.fe_stiffness;
   js["definitions"] = {
       {"diff", "(k_analytic - k_fe) / k_fe at each FE position; analytical model evaluated exactly there"},
       {"max_diff_stp_pct", "max |diff| over FE positions in STP (zone classification: see 'zones')"},
@@ -348,7 +351,8 @@ void run_compare(const CompareOptions& o) {
     const double nan = reports::not_a_number;
     const double dense_mean = dense_means[s];
     const double u_pointwise = std::fabs(1 + r.mean_of_diffs) * gcis[s].period;
-    table.row().add(r.cycles).add(std::string(reports::to_string(r.zones))).add(static_cast<long long>(r.points.size()))
+    table.row().add(r.cycles).add(std::string(reports::to_string(r.zones))).add(o.fe_stiffness)
+        .add(static_cast<long long>(r.points.size()))
         .add(r.points_stp).add(r.points_dtp)
         .add(pct(r.max_diff_stp)).add(pct(r.u_max_diff_stp)).add(paper ? paper->max_stp : nan).add(r.theta_max_stp)
         .add(pct(r.max_diff_dtp)).add(pct(r.u_max_diff_dtp)).add(paper ? paper->max_dtp : nan).add(r.theta_max_dtp)
@@ -522,6 +526,10 @@ void add_report_commands(CLI::App& app) {
   compare->add_option("--wear-profile", co.wear_profile, "worn profiles (default DIR/wear_profile.csv; needed for N > 0)");
   compare->add_option("--zones", co.zones, "STP/DTP classification of the max-difference metrics")
       ->check(CLI::IsMember({"theory", "fe"}));
+  compare->add_option("--fe-stiffness", co.fe_stiffness,
+                      "FE stiffness compared: secant T/(r_b1^2 theta_1) (default) or tangent (0.9 T / 1.1 T "
+                      "steps); the GCI is the secant one's")
+      ->check(CLI::IsMember({"secant", "tangent"}));
   compare->add_option("--points", co.points, "analytical curve points per period (default tvms.points_per_period)")
       ->check(CLI::Range(8, 10000000));
   compare->callback([] { run_compare(co); });

@@ -283,7 +283,7 @@ def table2_rows(comp):
     return rows
 
 
-def table2_md(rows, zones):
+def table2_md(rows, zones, fe_stiffness="secant"):
     out = [f"| N | max diff STP [%] | paper | max diff DTP [%] | paper | mean diff (of period means) [%] | paper "
            f"| mean of pointwise diffs [%] | FE points (failed checks) |",
            "|---|---|---|---|---|---|---|---|---|"]
@@ -297,7 +297,8 @@ def table2_md(rows, zones):
                    f"{cell('mean_diff_of_means_pct')} | {fmt(r['paper_mean_diff_pct'], 1)} | "
                    f"{fmt(r['mean_pointwise_diff_pct'])} | {r['fe_points']} ({r['fe_check_failures']}) |")
     out.append("")
-    out.append(f"Zones for the maxima: **{zones}** (`gearval compare --zones theory|fe`). ± is the FE numerical "
+    out.append(f"FE stiffness: **{fe_stiffness}** (`gearval compare --fe-stiffness secant|tangent`). "
+               f"Zones for the maxima: **{zones}** (`gearval compare --zones theory|fe`). ± is the FE numerical "
                "uncertainty of each figure, |1 + d|·GCI of the nearest convergence sentinel (largest GCI for the means).")
     return "\n".join(out)
 
@@ -399,7 +400,7 @@ def main():
 
     if comp:
         manifest["table2"] = table2_rows(comp)
-        t2 = table2_md(manifest["table2"], comp.get("zones", "theory"))
+        t2 = table2_md(manifest["table2"], comp.get("zones", "theory"), comp.get("fe_stiffness", "secant"))
         defs = "\n".join(f"- `{k}`: {v}" for k, v in comp.get("definitions", {}).items())
         case_name = comp.get("case", "?")
     else:

@@ -96,6 +96,24 @@ TEST_CASE("compare with FE-observed zones moves the released position into STP",
   CHECK(t.number(0, "points_stp") == 6);
 }
 
+TEST_CASE("compare --fe-stiffness tangent compares the tangent column and says so", "[compare]") {
+  const fs::path dir = compared("tangent", "--fe-stiffness tangent");
+  const auto t = csv(dir / "comparison.csv");
+  const auto pts = csv(dir / "comparison_points.csv");
+  const auto fem = csv(fixtures / "chen2021_mini/tvms_fem.csv");
+  CHECK(t.rows[0][t.column("fe_stiffness")] == "tangent");
+  CHECK(csv(compared("secant") / "comparison.csv").rows[0][t.column("fe_stiffness")] == "secant");
+  int checked = 0;
+  for (std::size_t i = 0; i < pts.rows.size(); ++i)
+    for (std::size_t j = 0; j < fem.rows.size(); ++j)
+      if (fem.number(j, "cycles") == pts.number(i, "cycles") && fem.number(j, "theta_rad") == pts.number(i, "theta_rad")) {
+        CHECK(pts.number(i, "k_fe_N_per_m") == fem.number(j, "k_tangent_N_per_m"));
+        CHECK(pts.number(i, "k_fe_N_per_m") != fem.number(j, "k_N_per_m"));
+        ++checked;
+      }
+  CHECK(checked == static_cast<int>(pts.rows.size()));
+}
+
 TEST_CASE("compare reruns are byte-identical", "[compare]") {
   const fs::path a = compared("rerun_a"), b = compared("rerun_b");
   for (const char* f : {"comparison.csv", "comparison.json", "comparison_points.csv", "comparison_analytic.csv"})
