@@ -273,8 +273,8 @@ std::vector<CaseKey> build_schema() {
                        }));
     s.push_back(real("fem.penalty_factor", 10, "contact penalty K = factor E / h_flank", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
-    s.push_back(integer("fem.level", 2, "mesh level of FE solves: 2 = coarsest with GCI <= 1 % at all sentinels (chen2021_c025, "
-                        "fem/README.md) and the finest under 1 GB per solve", 0, 10,
+    s.push_back(integer("fem.level", 2, "mesh level of FE solves: 2 = the finest under 1 GB per solve; GCI <= 1 % at "
+                        "3 of 4 sentinels (no level reaches it at all 4: fem/README.md)", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
     s.push_back(integer("fem.positions", 24, "FE positions per mesh period", 1, 10000,
