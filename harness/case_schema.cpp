@@ -326,6 +326,10 @@ std::vector<CaseKey> build_schema() {
     s.push_back(real("mesh.fillet_radius_coefficient", 0,
                      "rack cutter tip radius rho*/m; 0 = c*/(1 - sin a0), clipped to what fits", "", 1,
                      0, 2, [](Case& c, double v) { c.mesh.fillet_radius_coefficient = v; }, false));
+    s.push_back(real("mesh.contact_size_factor", 0.35,
+                     "element size at the kinematic contact points, relative to the built-in one (0.4 mm "
+                     "at level 0 for m = 4.5 mm)", "", 1, 0, 1,
+                     [](Case& c, double v) { c.mesh.contact_size_factor = v; }));
     s.push_back(choice("mesh.geometry", "generated",
                        "tooth outline: rack-generated, or the analytical idealisation (seed App. B)",
                        {"generated", "idealised"}, [](Case& c, const std::string& v) {

@@ -552,7 +552,7 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
 
   const double scale = std::pow(level_ratio, -st.level) * params.module;
   SizeField sf;
-  sf.h_contact = h_contact0 * scale;
+  sf.h_contact = h_contact0 * scale * st.contact_size_factor;
   sf.h_fine = h_fine0 * scale;
   sf.h_far = h_far0 * scale;
   sf.contact_dist_min = contact_dist_min * params.module;

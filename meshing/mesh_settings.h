@@ -29,6 +29,9 @@ struct MeshSettings {
   double fillet_radius_coefficient = 0;  // cutter tip radius rho* = rho/m; 0 = c*/(1 - sin a0),
                                          // clipped to the largest radius that fits the cutter tip
   ProfileGeometry geometry = ProfileGeometry::generated;
+  // Element size at the kinematic contact points relative to the built-in 0.4 m/4.5 at level 0
+  // (the Hertz half-width at the case load is ~0.2-0.3 mm, two or three level-2 elements).
+  double contact_size_factor = 0.35;  // fem/README.md, "Contact refinement"
 };
 
 // Ratio between the element sizes of consecutive levels (>= 1.3 for Roache's GCI; sqrt 2
