@@ -346,3 +346,34 @@ TEST_CASE("a Gmsh crash in the child is a ToolError, the caller survives", "[mes
     CHECK(std::string(e.what()).find("case block, theta 0 rad") != std::string::npos);
   }
 }
+
+TEST_CASE("contact_size_factor scales the flank elements at the kinematic contact point", "[mesh]") {
+  // Edge of the pinion flank touching the contact point of pair 0 (theta = 0.3: STP, on the flanks).
+  auto edge_at_contact = [](double factor) {
+    MeshRequest r = request(0.3);
+    r.settings.contact_size_factor = factor;
+    const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
+    const ContactPair* cp = nullptr;
+    for (const auto& p : model.pairs)
+      if (p.pair == 0) cp = &p;
+    REQUIRE(cp != nullptr);
+    REQUIRE(cp->on_flanks);
+    const Mesh& m = model.mesh;
+    double best = 1e9, length = 0;
+    for (const Face& f : m.surfaces.at(cp->pinion_surface)) {
+      const Element& e = m.elements[f.element - 1];
+      const int nc = face_count(e.type);
+      const Node& a = m.nodes[e.nodes[f.face - 1] - 1];
+      const Node& b = m.nodes[e.nodes[f.face % nc] - 1];
+      const double d = std::hypot(0.5 * (a.x + b.x) - cp->contact_point[0], 0.5 * (a.y + b.y) - cp->contact_point[1]);
+      if (d < best) best = d, length = std::hypot(b.x - a.x, b.y - a.y);
+    }
+    return length;
+  };
+  const double h1 = edge_at_contact(1.0), h05 = edge_at_contact(0.5);
+  // Level 0, m = 4.5 mm: 0.4 mm built in; Gmsh stays at or below the size field there (0.30 mm
+  // measured: the split vertex at the contact point shortens the neighbouring edges).
+  CHECK(h1 <= 0.4e-3 * 1.1);
+  CHECK(h1 >= 0.2e-3);
+  CHECK(h05 / h1 == Approx(0.5).epsilon(0.25));
+}
