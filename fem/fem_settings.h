@@ -14,6 +14,14 @@ enum class ContactExtent { involute, tooth };
 // pair the gear whose tip is nearer the contact point, so the convex tip corner is a slave node
 // pressing on the other gear's smooth flank instead of a master corner that slave nodes slip off.
 enum class SlaveChoice { tip_side, pinion, wheel };
+// Which levels a level's GCI comes from in the convergence study (fem/README.md, "Mesh convergence").
+enum class GciReference {
+  finest_triplet,  // Roache's GCI of every level against the Richardson extrapolate of the three
+                   // finest levels solved: u_L = Fs |k_L - k_ext| / k_L (the finest level's is its
+                   // GCI_fine); a coarse level is judged by the best estimate of the exact answer
+  own_triplet,     // GCI_fine of the triplet in which L is the finest level (L and the two coarser
+                   // ones): a level is judged by coarser grids only; none for the two coarsest
+};
 
 struct FemSettings {
   Plane plane = Plane::stress;  // plane stress with thickness b (most TVMS papers), or strain
@@ -35,6 +43,10 @@ struct FemSettings {
   // iterations repeat the same correction): fem/README.md, "Solver tolerance".
   double residual_ratio = 0.05;
   double first_increment = 0.5;  // first load increment, fraction of step 1 (fem/README.md)
+  // Convergence study (gearval fem --convergence, campaigns): its levels and how a level's GCI is
+  // attributed. finest_triplet needs two levels above fem.level to certify fem.level.
+  std::vector<int> convergence_levels = {0, 1, 2, 3, 4};
+  GciReference gci_reference = GciReference::finest_triplet;
 };
 
 }  // namespace gearval::fem

@@ -56,4 +56,21 @@ GciResult grid_convergence(double f1, double f2, double f3, double r21, double r
   return g;
 }
 
+double gci_against(double f, double extrapolated, double safety_factor) {
+  if (!(std::isfinite(f) && f != 0 && std::isfinite(extrapolated)))
+    throw InputError(fmt::format("gci_against: solution {} and extrapolate {} must be finite, solution != 0", f,
+                                 extrapolated));
+  return safety_factor * std::abs((f - extrapolated) / f);
+}
+
+int coarsest_certified_level(const std::map<int, std::vector<double>>& gci_by_level, std::size_t sentinels,
+                             double limit) {
+  for (const auto& [level, gcis] : gci_by_level) {  // std::map: ascending levels
+    if (gcis.size() != sentinels || sentinels == 0) continue;
+    if (std::all_of(gcis.begin(), gcis.end(), [&](double g) { return std::isfinite(g) && g <= limit; }))
+      return level;
+  }
+  return -1;
+}
+
 }  // namespace gearval::fem

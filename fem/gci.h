@@ -1,6 +1,9 @@
 // Grid convergence index (Roache 1994; procedure of Celik et al., J. Fluids Eng. 130 (2008)
 // 078001; fem.md §7) from three systematically refined solutions f1 (fine), f2, f3 (coarse).
 #pragma once
+#include <cstddef>
+#include <map>
+#include <vector>
 
 namespace gearval::fem {
 
@@ -22,5 +25,14 @@ double effective_ratio(double n_fine, double n_coarse);
 // [0.5, 8] so oscillatory or degenerate data still give a finite, conservative GCI. If
 // f1 == f2 == f3 the GCI is 0.
 GciResult grid_convergence(double f1, double f2, double f3, double r21, double r32);
+
+// Roache's GCI of a solution f judged against an extrapolate f_ext of the exact answer:
+// Fs |f - f_ext| / |f|. For the fine grid of the triplet that gave f_ext it equals gci_fine.
+double gci_against(double f, double extrapolated, double safety_factor = 1.25);
+
+// The coarsest level whose GCI is <= limit at every one of `sentinels` positions (a level missing
+// a sentinel, or with a non-finite GCI there, does not count); -1 if there is none.
+int coarsest_certified_level(const std::map<int, std::vector<double>>& gci_by_level, std::size_t sentinels,
+                             double limit);
 
 }  // namespace gearval::fem

@@ -106,7 +106,7 @@ Plan plan_campaign(const CampaignOptions& o) {
       conv.args = {"fem", case_path.string(), "--convergence", "--out", "{out}", "-j", "1"};
       conv.outputs = {"convergence.csv"};
       conv.timeout_s = 4 * 3600;
-      conv.memory_mb = 2048;
+      conv.memory_mb = 4096;  // ccx peak RSS at level 4: ~3.3 GB (fem/README.md)
       plan.jobs.push_back(conv);
     }
     const int level = o.level ? *o.level : c.fem.level;

@@ -185,7 +185,11 @@ Case parse_case(const std::string& toml_text, const std::string& origin) {
     check_range(key, v, at);
     c.values[key.path] = v;
     c.given[key.path] = given;
-    key.apply(c, scaled(key, v));
+    try {  // apply may check what a range cannot (integer lists, counts): give it the location
+      key.apply(c, scaled(key, v));
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}: {}", at, key.path, e.what()));
+    }
   }
   return c;
 }

@@ -1,8 +1,13 @@
 // The case-file schema: every key, its unit, default, range and where it lands in Case.
 // This is the one place defaults live; cases/README.md documents the same table.
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <cmath>
 
 #include "harness/case_file.h"
+#include "util/csv.h"
+#include "util/error.h"
 
 namespace gearval {
 
@@ -273,8 +278,8 @@ std::vector<CaseKey> build_schema() {
                        }));
     s.push_back(real("fem.penalty_factor", 10, "contact penalty K = factor E / h_flank", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
-    s.push_back(integer("fem.level", 2, "mesh level of FE solves: 2 = the finest under 1 GB per solve; GCI <= 1 % at "
-                        "3 of 4 sentinels (no level reaches it at all 4: fem/README.md)", 0, 10,
+    s.push_back(integer("fem.level", 2, "mesh level of FE solves: the coarsest level the GCI study certifies (GCI <= 1 % at "
+                        "every sentinel, fem/README.md)", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
     s.push_back(integer("fem.positions", 24, "FE positions per mesh period", 1, 10000,
@@ -299,6 +304,35 @@ std::vector<CaseKey> build_schema() {
     states.max = 1e12;
     states.apply = [](Case& c, const CaseValue& v) { c.fem.cycles = std::get<std::vector<double>>(v); };
     s.push_back(states);
+    CaseKey study;  // the GCI study of campaigns and `gearval fem --convergence`
+    study.path = "fem.convergence_levels";
+    study.default_value = std::vector<double>{0, 1, 2, 3, 4};
+    study.doc = "mesh levels of the GCI study (>= 3 distinct integers; finest_triplet certifies fem.level "
+                "only with two levels above it)";
+    study.min = 0;
+    study.max = 10;
+    study.apply = [](Case& c, const CaseValue& v) {
+      std::vector<int> levels;
+      for (double x : std::get<std::vector<double>>(v)) {
+        if (x != std::floor(x)) throw InputError(fmt::format("level {} is not an integer", format_number(x)));
+        levels.push_back(static_cast<int>(x));
+      }
+      std::sort(levels.begin(), levels.end());
+      levels.erase(std::unique(levels.begin(), levels.end()), levels.end());
+      if (levels.size() < 3)
+        throw InputError(fmt::format("{} distinct level(s): the GCI needs at least 3 (e.g. [0, 1, 2, 3, 4])",
+                                     levels.size()));
+      c.fem.convergence_levels = levels;
+    };
+    s.push_back(study);
+    s.push_back(choice("fem.gci_reference", "finest_triplet",
+                       "a level's GCI: finest_triplet (Fs |k_L - k_ext| / k_L, k_ext the Richardson "
+                       "extrapolate of the three finest levels) or own_triplet (GCI_fine of the triplet "
+                       "in which L is finest: judged by coarser grids only)",
+                       {"finest_triplet", "own_triplet"}, [](Case& c, const std::string& v) {
+                         c.fem.gci_reference = v == "finest_triplet" ? fem::GciReference::finest_triplet
+                                                                     : fem::GciReference::own_triplet;
+                       }));
   }
 
   // [mesh]: gear-pair meshing with Gmsh (meshing/mesh_settings.h).

@@ -1,5 +1,5 @@
 // gearval fem CASE --out DIR [--positions N | --theta RAD[,RAD...]] [--level L] [--cycles LIST]
-//                            [-j J] [--convergence [--levels LIST]] [--penalty-factor F]
+//                            [-j J] [--convergence [--levels LIST] [--from-solutions CSV]] [--penalty-factor F]
 //
 // CalculiX reference TVMS (fem/gear_stiffness.h). Writes
 //   DIR/tvms_fem.csv         one row per (cycles, theta): zones, secant and tangent k, checks
@@ -8,8 +8,9 @@
 //   DIR/case_resolved.toml   the resolved case
 //   DIR/work/<job>/          ccx work directories (deck, stdout, .sta/.cvg/.dat)
 // With --convergence: sentinel positions (DTP middle, STP middle, both kinematic switches) on
-// >= 3 levels, Roache GCI per consecutive triplet -> DIR/convergence.csv, convergence_solutions.csv
-// (and convergence_timing.csv).
+// fem.convergence_levels (>= 3), Roache GCI per consecutive triplet -> DIR/convergence.csv, each
+// level's GCI (fem.gci_reference) -> DIR/convergence_levels.csv, and convergence_solutions.csv,
+// convergence_timing.csv. --from-solutions FILE re-analyses an earlier study without solving.
 // Exit 1 if a sanity check failed, 3 if a solve failed (the other rows are still written).
 #include <fmt/format.h>
 
@@ -18,6 +19,8 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -48,6 +51,7 @@ struct FemOptions {
   int jobs = 1;
   bool convergence = false;
   std::vector<int> levels;
+  std::string from_solutions;  // re-analyse an earlier study's convergence_solutions.csv
   double penalty_factor = 0;
 };
 
@@ -173,15 +177,178 @@ int verdict(const std::vector<Outcome>& rows) {
   return 0;
 }
 
-void convergence(const Case& c, const FemOptions& o, const fs::path& out) {
-  const analytic::GearPair pair(c.gear);
+// One sentinel solve of a convergence study: solved now, or read back from an earlier study's
+// convergence_solutions.csv (--from-solutions).
+struct StudySolve {
+  std::string sentinel;
+  double theta = 0;
+  int level = 0;
+  double elements = 0, nodes = 0;
+  std::string zone_theory, zone_fe;
+  double k = 0, k_tangent = 0;
+  std::string checks;
+};
+
+// DTP middle, STP middle and both kinematic zone changes.
+std::vector<std::pair<std::string, double>> study_sentinels(const analytic::GearPair& pair) {
   const double P = pair.mesh_period(), td = pair.dtp_duration();
-  std::vector<int> levels = o.levels;
-  if (levels.empty()) levels = {0, 1, 2};
-  std::sort(levels.begin(), levels.end());
-  if (levels.size() < 3) throw InputError("--levels: the GCI needs at least 3 levels");
-  const std::vector<std::pair<std::string, double>> sentinels = {
-      {"dtp_middle", 0.5 * td}, {"stp_middle", 0.5 * (td + P)}, {"switch_stp_to_dtp", 0.0}, {"switch_dtp_to_stp", td}};
+  return {{"dtp_middle", 0.5 * td}, {"stp_middle", 0.5 * (td + P)}, {"switch_stp_to_dtp", 0.0}, {"switch_dtp_to_stp", td}};
+}
+
+std::string solutions_csv(const std::vector<StudySolve>& solves) {
+  CsvTable sol({"sentinel", "theta_rad", "level", "elements", "nodes", "zone_theory", "zone_fe", "k_N_per_m",
+                "k_tangent_N_per_m", "checks"});
+  for (const auto& s : solves)
+    sol.row().add(s.sentinel).add(s.theta).add(s.level).add(s.elements).add(s.nodes).add(s.zone_theory)
+        .add(s.zone_fe).add(s.k).add(s.k_tangent).add(s.checks);
+  return sol.str();
+}
+
+std::vector<StudySolve> read_solutions(const fs::path& file, const std::vector<std::pair<std::string, double>>& sentinels) {
+  const std::string origin = file.string();
+  if (!fs::exists(file))
+    throw InputError(fmt::format("--from-solutions {}: no such file (an earlier study's convergence_solutions.csv)", origin));
+  const CsvData d = parse_csv(read_file(file), origin);
+  auto col = [&](const char* name) {
+    const int i = d.column(name);
+    if (i < 0) throw InputError(fmt::format("{}: no column '{}' (not a convergence_solutions.csv?)", origin, name));
+    return static_cast<std::size_t>(i);
+  };
+  const std::size_t cs = col("sentinel"), ct = col("theta_rad"), cl = col("level"), ce = col("elements"),
+                    cn = col("nodes"), czt = col("zone_theory"), czf = col("zone_fe"), ck = col("k_N_per_m"),
+                    ckt = col("k_tangent_N_per_m"), cc = col("checks");
+  auto number = [&](std::size_t row, std::size_t c) {
+    const std::string& t = d.rows[row][c];
+    char* end = nullptr;
+    const double x = std::strtod(t.c_str(), &end);
+    if (t.empty() || *end != '\0')
+      throw InputError(fmt::format("{}: row {}: {} = '{}' is not a number", origin, row + 2, d.columns[c], t));
+    return x;
+  };
+  std::vector<StudySolve> out;
+  for (std::size_t i = 0; i < d.rows.size(); ++i) {
+    StudySolve s;
+    s.sentinel = d.rows[i][cs];
+    s.theta = number(i, ct);
+    s.level = static_cast<int>(number(i, cl));
+    s.elements = number(i, ce);
+    s.nodes = number(i, cn);
+    s.zone_theory = d.rows[i][czt];
+    s.zone_fe = d.rows[i][czf];
+    s.k = number(i, ck);
+    s.k_tangent = number(i, ckt);
+    s.checks = d.rows[i][cc];
+    auto it = std::find_if(sentinels.begin(), sentinels.end(), [&](const auto& p) { return p.first == s.sentinel; });
+    if (it == sentinels.end())
+      throw InputError(fmt::format("{}: row {}: unknown sentinel '{}'", origin, i + 2, s.sentinel));
+    if (std::abs(it->second - s.theta) > 1e-9)
+      throw InputError(fmt::format("{}: row {}: sentinel {} at theta {} rad, this case puts it at {} rad (another "
+                                   "case's study?)", origin, i + 2, s.sentinel, format_number(s.theta),
+                                   format_number(it->second)));
+    out.push_back(s);
+  }
+  return out;
+}
+
+// Roache GCI per consecutive level triplet (convergence.csv) and per level (convergence_levels.csv,
+// attributed by fem.gci_reference); prints the coarsest level certified at GCI <= 1 %.
+void analyse_convergence(const Case& c, const std::vector<std::pair<std::string, double>>& sentinels,
+                         const std::vector<int>& levels, const std::vector<StudySolve>& solves, const fs::path& out) {
+  std::map<std::pair<std::string, int>, const StudySolve*> by;
+  for (const auto& s : solves)
+    if (std::find(levels.begin(), levels.end(), s.level) != levels.end()) by[{s.sentinel, s.level}] = &s;
+
+  CsvTable t({"sentinel", "theta_rad", "level_fine", "level_medium", "level_coarse", "elements_fine",
+              "elements_medium", "elements_coarse", "k_fine_N_per_m", "k_medium_N_per_m", "k_coarse_N_per_m",
+              "r21", "r32", "order", "monotone", "k_extrapolated_N_per_m", "gci_fine", "gci_medium",
+              "asymptotic_ratio"});
+  CsvTable per_level({"sentinel", "theta_rad", "zone_theory", "level", "elements", "k_N_per_m", "reference_levels",
+                      "order_reference", "k_extrapolated_N_per_m", "gci_finest_triplet", "gci_own_triplet", "gci"});
+  std::map<int, std::vector<double>> gci_by_level;
+  const bool finest = c.fem.gci_reference == fem::GciReference::finest_triplet;
+  for (const auto& [name, th] : sentinels) {
+    std::vector<const StudySolve*> solved;  // this sentinel's solves, ascending level
+    for (int L : levels)
+      if (auto it = by.find({name, L}); it != by.end()) solved.push_back(it->second);
+    std::map<int, double> own;  // level -> GCI_fine of the triplet it is finest in
+    auto triplet = [&](std::size_t i) {
+      const StudySolve &f1 = *solved[i], &f2 = *solved[i - 1], &f3 = *solved[i - 2];
+      const double r21 = fem::effective_ratio(f1.elements, f2.elements);
+      const double r32 = fem::effective_ratio(f2.elements, f3.elements);
+      return fem::grid_convergence(f1.k, f2.k, f3.k, r21, r32);
+    };
+    for (std::size_t i = 2; i < solved.size(); ++i) {
+      const StudySolve &f1 = *solved[i], &f2 = *solved[i - 1], &f3 = *solved[i - 2];
+      const auto g = triplet(i);
+      own[f1.level] = g.gci_fine;
+      t.row().add(name).add(th).add(f1.level).add(f2.level).add(f3.level).add(f1.elements).add(f2.elements)
+          .add(f3.elements).add(f1.k).add(f2.k).add(f3.k).add(g.r21).add(g.r32).add(g.order)
+          .add(std::string(g.monotone ? "yes" : "no")).add(g.extrapolated).add(g.gci_fine).add(g.gci_medium)
+          .add(g.asymptotic_ratio);
+      std::cout << fmt::format("{:>18} L{}/{}/{}: k = {:.5e} / {:.5e} / {:.5e} N/m, p = {:.2f}{}, k_ext = {:.5e}, "
+                               "GCI_fine = {:.3f} %\n",
+                               name, f1.level, f2.level, f3.level, f1.k, f2.k, f3.k, g.order,
+                               g.monotone ? "" : " (oscillatory)", g.extrapolated, 100 * g.gci_fine);
+    }
+    if (solved.size() < 3) {
+      std::cout << fmt::format("{:>18}: {} level(s) solved, no GCI\n", name, solved.size());
+      continue;
+    }
+    const auto ref = triplet(solved.size() - 1);
+    const std::string ref_levels = fmt::format("{}/{}/{}", solved.back()->level, solved[solved.size() - 2]->level,
+                                               solved[solved.size() - 3]->level);
+    if (solved.size() < levels.size())
+      std::cout << fmt::format("{:>18}: only {} of {} levels solved; reference triplet {}\n", name, solved.size(),
+                               levels.size(), ref_levels);
+    for (const auto* s : solved) {
+      const double g_finest = fem::gci_against(s->k, ref.extrapolated);
+      const double g_own = own.count(s->level) ? own[s->level] : std::numeric_limits<double>::quiet_NaN();
+      const double g = finest ? g_finest : g_own;
+      per_level.row().add(name).add(th).add(s->zone_theory).add(s->level).add(s->elements).add(s->k).add(ref_levels)
+          .add(ref.order).add(ref.extrapolated).add(g_finest).add(g_own).add(g);
+      gci_by_level[s->level].push_back(g);
+    }
+  }
+  write_file_atomic(out / "convergence.csv", t.str());
+  write_file_atomic(out / "convergence_levels.csv", per_level.str());
+  std::cout << fmt::format("Level GCI ({}):\n", finest ? "finest_triplet: Fs |k_L - k_ext| / k_L, k_ext from the "
+                                                         "three finest levels"
+                                                       : "own_triplet: GCI_fine of the triplet L is finest in");
+  for (const auto& [L, gcis] : gci_by_level) {
+    double worst = 0;
+    int counted = 0;
+    for (double g : gcis)
+      if (std::isfinite(g)) worst = std::max(worst, g), ++counted;
+    if (counted == 0)
+      std::cout << fmt::format("level {}: no GCI (no triplet with it as the finest level)\n", L);
+    else
+      std::cout << fmt::format("level {}: largest GCI over {} of {} sentinels = {:.3f} %\n", L, counted,
+                               sentinels.size(), 100 * worst);
+  }
+  const int chosen = fem::coarsest_certified_level(gci_by_level, sentinels.size(), 0.01);
+  if (chosen >= 0)
+    std::cout << fmt::format("Coarsest level with GCI <= 1 % at every sentinel: {} (fem.level = {})\n", chosen,
+                             c.fem.level);
+  else
+    std::cout << "No level reached GCI <= 1 % at every sentinel: refine further (--levels).\n";
+}
+
+void convergence(const Case& c, const FemOptions& o, const std::vector<int>& levels, const fs::path& out) {
+  const analytic::GearPair pair(c.gear);
+  const auto sentinels = study_sentinels(pair);
+  if (levels.size() < 3) throw InputError("--levels: the GCI needs at least 3 distinct levels");
+  if (!o.from_solutions.empty()) {  // re-analysis only: no solves
+    const auto solves = read_solutions(o.from_solutions, sentinels);
+    std::vector<int> present;  // without --levels: the levels the study solved
+    for (const auto& s : solves) present.push_back(s.level);
+    std::sort(present.begin(), present.end());
+    present.erase(std::unique(present.begin(), present.end()), present.end());
+    const std::vector<int>& use = o.levels.empty() ? present : levels;
+    if (use.size() < 3)
+      throw InputError(fmt::format("{}: {} distinct level(s), the GCI needs at least 3", o.from_solutions, use.size()));
+    analyse_convergence(c, sentinels, use, solves, out);
+    return;
+  }
   std::vector<Task> tasks;
   for (const auto& [name, th] : sentinels)
     for (int L : levels) {
@@ -196,9 +363,7 @@ void convergence(const Case& c, const FemOptions& o, const fs::path& out) {
   std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) { return a.level > b.level; });
   const auto res = run_tasks(c, tasks, out / "work", o.jobs);
 
-  CsvTable sol({"sentinel", "theta_rad", "level", "elements", "nodes", "zone_theory", "zone_fe", "k_N_per_m",
-                "k_tangent_N_per_m", "checks"});
-  std::map<std::pair<std::string, int>, const fem::PositionResult*> by;
+  std::vector<StudySolve> solves;
   bool failed = false;
   for (const auto& [name, th] : sentinels)
     for (int L : levels)
@@ -208,59 +373,18 @@ void convergence(const Case& c, const FemOptions& o, const fs::path& out) {
             failed = true;
             continue;
           }
-          by[{name, L}] = &r.result;
-          sol.row().add(name).add(th).add(L).add(r.result.elements).add(r.result.nodes).add(r.result.zone_theory)
-              .add(r.result.zone_fe).add(r.result.k_secant).add(r.result.k_tangent).add(joined_checks(r.result));
+          solves.push_back({name, th, L, static_cast<double>(r.result.elements), static_cast<double>(r.result.nodes),
+                            r.result.zone_theory, r.result.zone_fe, r.result.k_secant, r.result.k_tangent,
+                            joined_checks(r.result)});
         }
-  write_file_atomic(out / "convergence_solutions.csv", sol.str());
+  write_file_atomic(out / "convergence_solutions.csv", solutions_csv(solves));
   CsvTable timing({"sentinel", "level", "nodes", "solve_s", "mesh_s", "max_rss_MB"});
   for (const auto& r : res)
     if (r.ok)
       timing.row().add(r.task.sentinel).add(r.task.level).add(r.result.nodes).add(r.result.solve_s)
           .add(r.result.mesh_s).add(r.result.max_rss_kb / 1024.0);
   write_file_atomic(out / "convergence_timing.csv", timing.str());
-
-  CsvTable t({"sentinel", "theta_rad", "level_fine", "level_medium", "level_coarse", "elements_fine",
-              "elements_medium", "elements_coarse", "k_fine_N_per_m", "k_medium_N_per_m", "k_coarse_N_per_m",
-              "r21", "r32", "order", "monotone", "k_extrapolated_N_per_m", "gci_fine", "gci_medium",
-              "asymptotic_ratio"});
-  std::map<int, double> worst;  // fine level -> largest GCI over sentinels
-  std::map<int, int> counted;
-  for (const auto& [name, th] : sentinels)
-    for (std::size_t i = 2; i < levels.size(); ++i) {
-      const int l1 = levels[i], l2 = levels[i - 1], l3 = levels[i - 2];
-      auto a = by.find({name, l1}), b = by.find({name, l2}), d = by.find({name, l3});
-      if (a == by.end() || b == by.end() || d == by.end()) continue;
-      const auto& f1 = *a->second;
-      const auto& f2 = *b->second;
-      const auto& f3 = *d->second;
-      const double r21 = fem::effective_ratio(f1.elements, f2.elements);
-      const double r32 = fem::effective_ratio(f2.elements, f3.elements);
-      const auto g = fem::grid_convergence(f1.k_secant, f2.k_secant, f3.k_secant, r21, r32);
-      t.row().add(name).add(th).add(l1).add(l2).add(l3).add(f1.elements).add(f2.elements).add(f3.elements)
-          .add(f1.k_secant).add(f2.k_secant).add(f3.k_secant).add(r21).add(r32).add(g.order)
-          .add(std::string(g.monotone ? "yes" : "no")).add(g.extrapolated).add(g.gci_fine).add(g.gci_medium)
-          .add(g.asymptotic_ratio);
-      worst[l1] = std::max(worst[l1], g.gci_fine);
-      counted[l1] += 1;
-      std::cout << fmt::format("{:>18} L{}/{}/{}: k = {:.5e} / {:.5e} / {:.5e} N/m, p = {:.2f}{}, k_ext = {:.5e}, "
-                               "GCI_fine = {:.3f} %\n",
-                               name, l1, l2, l3, f1.k_secant, f2.k_secant, f3.k_secant, g.order,
-                               g.monotone ? "" : " (oscillatory)", g.extrapolated, 100 * g.gci_fine);
-    }
-  write_file_atomic(out / "convergence.csv", t.str());
-  int chosen = -1;
-  for (const auto& [L, gci] : worst)
-    if (counted[L] == static_cast<int>(sentinels.size()) && gci <= 0.01) {
-      chosen = L;
-      break;
-    }
-  for (const auto& [L, gci] : worst)
-    std::cout << fmt::format("level {}: largest GCI_fine over {} sentinels = {:.3f} %\n", L, counted[L], 100 * gci);
-  if (chosen >= 0)
-    std::cout << fmt::format("Coarsest level with GCI <= 1 % at every sentinel: {}\n", chosen);
-  else
-    std::cout << "No level reached GCI <= 1 % at every sentinel: refine further (--levels).\n";
+  analyse_convergence(c, sentinels, levels, solves, out);
   const int rc = verdict(res);
   if (failed || rc) throw CommandExit{rc ? rc : static_cast<int>(ExitCode::tool_failed)};
 }
@@ -273,11 +397,18 @@ void run_fem(const FemOptions& o) {
   fs::create_directories(out);
   write_file_atomic(out / "case_resolved.toml", resolved_case_toml(c));
   const int level = o.level >= 0 ? o.level : c.fem.level;
+  std::vector<int> study_levels = o.levels.empty() ? c.fem.convergence_levels : o.levels;
+  std::sort(study_levels.begin(), study_levels.end());
+  study_levels.erase(std::unique(study_levels.begin(), study_levels.end()), study_levels.end());
+  if (!o.from_solutions.empty() && !o.convergence)
+    throw InputError("--from-solutions re-analyses a convergence study: add --convergence");
+  const std::string levels_text =
+      o.convergence ? fmt::format("levels {}", fmt::join(study_levels, ",")) : fmt::format("level {}", level);
   std::cout << fmt::format(
-      "gearval fem {}: plane {}, contact {}, penalty {} E/h, level {}, T = {} N m, {} job(s), {} thread(s) each\n",
+      "gearval fem {}: plane {}, contact {}, penalty {} E/h, {}, T = {} N m, {} job(s), {} thread(s) each\n",
       c.name, fem::plane_name(c.fem.plane), fem::contact_name(fem::contact_formulation(c)), c.fem.penalty_factor,
-      o.convergence ? -1 : level, c.operation.torque, o.jobs, c.fem.threads);
-  if (o.convergence) return convergence(c, o, out);
+      levels_text, c.operation.torque, o.jobs, c.fem.threads);
+  if (o.convergence) return convergence(c, o, study_levels, out);
 
   const std::vector<double> thetas = !o.theta.empty() ? o.theta
                                      : fem::period_positions(pair, o.positions > 0 ? o.positions : c.fem.positions);
@@ -323,7 +454,11 @@ void add_fem_commands(CLI::App& app) {
   cmd->add_option("--cycles", o.cycles, "wear states [pinion revolutions], 0 = healthy (default 0)")->delimiter(',');
   cmd->add_option("-j,--jobs", o.jobs, "concurrent ccx solves (at most the core count)")->check(CLI::Range(1, 64));
   cmd->add_flag("--convergence", o.convergence, "GCI study at sentinel positions over --levels");
-  cmd->add_option("--levels", o.levels, "levels of the convergence study (default 0,1,2)")->delimiter(',');
+  cmd->add_option("--levels", o.levels, "levels of the convergence study (default fem.convergence_levels)")
+      ->delimiter(',');
+  cmd->add_option("--from-solutions", o.from_solutions,
+                  "with --convergence: no solves, re-analyse this convergence_solutions.csv (e.g. with another "
+                  "fem.gci_reference)");
   cmd->add_option("--penalty-factor", o.penalty_factor, "override fem.penalty_factor (K = factor E / h)")
       ->check(CLI::PositiveNumber);
   cmd->callback([] { run_fem(o); });

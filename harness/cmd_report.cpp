@@ -202,6 +202,30 @@ std::vector<Sentinel> read_convergence(const fs::path& file, const analytic::Gea
   return out;
 }
 
+// convergence_levels.csv of `gearval fem --convergence`: one row per sentinel and level, with the
+// level's GCI as fem.gci_reference attributed it (column gci, a fraction). Preferred over
+// convergence.csv when it sits beside it.
+std::vector<Sentinel> read_convergence_levels(const fs::path& file) {
+  std::vector<Sentinel> out;
+  const std::string origin = file.string();
+  const CsvData d = parse_csv(read_file(file), origin);
+  const int c_th = need_column(d, "theta_rad", origin), c_gci = need_column(d, "gci", origin);
+  const int c_level = need_column(d, "level", origin), c_zone = need_column(d, "zone_theory", origin);
+  const int c_name = need_column(d, "sentinel", origin);
+  for (std::size_t i = 0; i < d.rows.size(); ++i) {
+    const std::string& g = d.rows[i][static_cast<std::size_t>(c_gci)];
+    if (g.empty() || g == "nan") continue;  // own_triplet: the two coarsest levels have none
+    Sentinel s;
+    s.theta = cell_number(d, i, c_th, origin);
+    s.zone = cell_zone(d, i, c_zone, origin);
+    s.both_zones = d.rows[i][static_cast<std::size_t>(c_name)].find("switch") != std::string::npos;
+    s.gci_fine = std::fabs(cell_number(d, i, c_gci, origin));
+    s.level_fine = static_cast<long long>(cell_number(d, i, c_level, origin));
+    out.push_back(s);
+  }
+  return out;
+}
+
 // Sentinels of one wear state solved at mesh level `level`: the study of that N if there is one,
 // else the healthy one (same mesh density; stated in the output as gci_cycles). A level that is
 // the fine grid of a triplet takes gci_fine, the medium grid gci_medium; a study without level
@@ -260,7 +284,11 @@ void run_compare(const CompareOptions& o) {
 
   const auto fem = read_fem(fem_file, o.fe_stiffness == "tangent" ? "k_tangent_N_per_m" : "k_N_per_m");
   const auto wear = read_wear_profiles(wear_file);
-  const auto sentinels = read_convergence(conv_file, pair);
+  const fs::path levels_file = conv_file.parent_path() / "convergence_levels.csv";
+  const bool per_level = o.convergence.empty() ? fs::exists(levels_file)
+                                               : conv_file.filename() == "convergence_levels.csv";
+  const fs::path gci_file = per_level ? (o.convergence.empty() ? levels_file : conv_file) : conv_file;
+  const auto sentinels = per_level ? read_convergence_levels(gci_file) : read_convergence(conv_file, pair);
 
   // 1. One comparison per wear state present in the FE results.
   std::vector<reports::Comparison> results;
@@ -329,6 +357,7 @@ void run_compare(const CompareOptions& o) {
   js["mesh_period_rad"] = period;
   js["zones"] = reports::to_string(zones);
   js["fe_stiffness"] = o.fe_stiffness;
+  js["fe_uncertainty_file"] = fs::exists(gci_file) ? gci_file.filename().string() : std::string();
   js["definitions"] = {
       {"diff", "(k_analytic - k_fe) / k_fe at each FE position; analytical model evaluated exactly there"},
       {"max_diff_stp_pct", "max |diff| over FE positions in STP (zone classification: see 'zones')"},

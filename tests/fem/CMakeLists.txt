@@ -7,3 +7,8 @@ gearval_add_test(NAME test_fem_selftest
 gearval_add_test(NAME test_fem_regression
   SOURCES test_fem_regression.cpp
   LIBS gearval::util LABELS "regression;requires_ccx")
+# Re-analysis of a recorded convergence study (no ccx needed).
+add_test(NAME convergence_reanalysis
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/convergence_reanalysis.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
+          ${GEARVAL_PYTHON} ${CMAKE_BINARY_DIR}/test_work/convergence_reanalysis)
+set_tests_properties(convergence_reanalysis PROPERTIES LABELS unit)

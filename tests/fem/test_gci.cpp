@@ -37,3 +37,37 @@ TEST_CASE("GCI edge cases: identical solutions, oscillation, bad ratios", "[fem]
   CHECK_THROWS(grid_convergence(1, 2, 3, 1.0, 1.5));
   CHECK(effective_ratio(4000, 1000) == near(2.0));
 }
+
+TEST_CASE("GCI of coarser levels against the finest triplet's extrapolate", "[fem][gci]") {
+  // f(h) = f_ext + C h^2 on five levels h_L = h0 / sqrt(2)^L: the finest triplet recovers f_ext
+  // exactly, so every level's GCI is Fs |C| h_L^2 / f_L, known in closed form.
+  const double fext = 2.4e8, C = 3.0e9, h0 = 0.4, r = std::sqrt(2.0);
+  std::vector<double> f;
+  for (int L = 0; L < 5; ++L) f.push_back(fext + C * std::pow(h0 / std::pow(r, L), 2));
+  const auto g = grid_convergence(f[4], f[3], f[2], r, r);
+  REQUIRE(g.extrapolated == near(fext, 1e-10));
+  for (int L = 0; L < 5; ++L) {
+    const double h = h0 / std::pow(r, L);
+    CHECK(gci_against(f[L], g.extrapolated) == near(1.25 * C * h * h / f[L], 1e-8));
+  }
+  CHECK(gci_against(f[4], g.extrapolated) == near(g.gci_fine, 1e-8));  // the finest level: GCI_fine
+  CHECK(gci_against(-2.0, -1.0, 3.0) == near(1.5));                     // Fs |f - f_ext| / |f|
+  CHECK_THROWS(gci_against(0.0, 1.0));
+  CHECK_THROWS(gci_against(1.0, std::nan("")));
+}
+
+TEST_CASE("Coarsest level certified at every sentinel", "[fem][gci]") {
+  const double nan = std::nan("");
+  // Level 1 misses the limit at one sentinel, level 2 meets it at all four, level 3 too.
+  std::map<int, std::vector<double>> gci = {{1, {0.004, 0.012, 0.003, 0.002}},
+                                            {2, {0.004, 0.009, 0.003, 0.002}},
+                                            {3, {0.001, 0.002, 0.001, 0.001}}};
+  CHECK(coarsest_certified_level(gci, 4, 0.01) == 2);
+  CHECK(coarsest_certified_level(gci, 4, 0.0005) == -1);
+  CHECK(coarsest_certified_level(gci, 4, 0.012) == 1);  // the limit is inclusive
+  gci[2] = {0.004, 0.009, 0.003};                       // a sentinel missing: level 2 does not count
+  CHECK(coarsest_certified_level(gci, 4, 0.01) == 3);
+  gci[3] = {0.001, nan, 0.001, 0.001};                  // NaN is not a pass
+  CHECK(coarsest_certified_level(gci, 4, 0.01) == -1);
+  CHECK(coarsest_certified_level({}, 4, 0.01) == -1);
+}

@@ -77,6 +77,22 @@ TEST_CASE("Wrong types, ranges and choices are errors naming the key", "[case]")
   CHECK(error_of("[gear_pair\n").find("TOML syntax error") != std::string::npos);
 }
 
+TEST_CASE("The GCI study's levels and reference are checked and applied", "[case][fem]") {
+  const Case d = parse_case("", "empty.toml");
+  CHECK(d.fem.convergence_levels == std::vector<int>{0, 1, 2, 3, 4});
+  CHECK(d.fem.gci_reference == gearval::fem::GciReference::finest_triplet);
+  const Case c = parse_case("[fem]\nconvergence_levels = [3, 1, 2, 2]\ngci_reference = \"own_triplet\"\n", "c.toml");
+  CHECK(c.fem.convergence_levels == std::vector<int>{1, 2, 3});  // sorted, duplicates dropped
+  CHECK(c.fem.gci_reference == gearval::fem::GciReference::own_triplet);
+  CHECK(error_of("[fem]\nconvergence_levels = [0, 1.5, 2]\n")
+            .find("bad.toml:2: fem.convergence_levels: level 1.5 is not an integer") != std::string::npos);
+  CHECK(error_of("[fem]\nconvergence_levels = [1, 1, 2]\n")
+            .find("fem.convergence_levels: 2 distinct level(s): the GCI needs at least 3") != std::string::npos);
+  CHECK(error_of("[fem]\nconvergence_levels = [0, 1, 11]\n").find("must lie in [0, 10]") != std::string::npos);
+  CHECK(error_of("[fem]\ngci_reference = \"finest\"\n").find("not one of finest_triplet, own_triplet") !=
+        std::string::npos);
+}
+
 TEST_CASE("Integers are accepted for real-valued keys", "[case]") {
   CHECK(parse_case("[operation]\ntorque_Nm = 100\n", "x").operation.torque == 100.0);
 }

@@ -189,3 +189,29 @@ TEST_CASE("compare counts FE positions whose sanity checks failed", "[compare]")
   CHECK(t.number(1, "fe_check_failures") == 0);
   CHECK(gearval::read_file(dir / "log").find("failed its sanity checks (wheel-bore reaction off)") != std::string::npos);
 }
+
+TEST_CASE("compare takes each level's GCI from convergence_levels.csv when it is there", "[compare]") {
+  const fs::path dir = fs::temp_directory_path() / "gearval_test_reports_levels";
+  fs::remove_all(dir);
+  fs::copy(fixtures / "chen2021_mini", dir, fs::copy_options::recursive);
+  // Per-level GCI (gearval fem --convergence, fem.gci_reference): the sweep is at level 1, whose
+  // switch sentinel says 0.7 % here against 1.2 % (gci_medium) in convergence.csv.
+  gearval::write_file_atomic(dir / "convergence_levels.csv",
+                             "sentinel,theta_rad,zone_theory,level,gci\n"
+                             "dtp_middle,0.10804918883399545,DTP,1,0.002\n"
+                             "stp_middle,0.3043987296833575,STP,1,0.003\n"
+                             "switch_stp_to_dtp,0,DTP,1,0.007\n"
+                             "switch_dtp_to_stp,0.2160983776679909,DTP,1,0.004\n"
+                             "switch_stp_to_dtp,0,DTP,2,0.001\n");
+  REQUIRE(run("compare " + (src / "cases/chen2021.toml").string() + " --out " + dir.string(), dir / "compare.log") == 0);
+  const auto t = csv(dir / "comparison.csv");
+  CHECK(t.number(0, "gci_at_max_dtp_pct") == near(0.7, 1e-12));  // level 1's row, not level 2's
+  CHECK(t.number(0, "u_max_diff_dtp_pct") == near(1.09 * 0.7, 1e-9));
+  CHECK(gearval::read_file(dir / "comparison.json").find("\"fe_uncertainty_file\": \"convergence_levels.csv\"") !=
+        std::string::npos);
+  // Naming convergence.csv explicitly still reads the triplet table.
+  REQUIRE(run("compare " + (src / "cases/chen2021.toml").string() + " --out " + dir.string() + " --convergence " +
+                  (dir / "convergence.csv").string(),
+              dir / "compare2.log") == 0);
+  CHECK(csv(dir / "comparison.csv").number(0, "gci_at_max_dtp_pct") == near(1.2, 1e-12));
+}
