@@ -4,7 +4,7 @@
 Reads, from DIR or DIR/fem, DIR/wear (the campaign layout):
   comparison.json, comparison_points.csv, comparison_analytic.csv, case_resolved.txt  (gearval compare)
   tvms_analytic.csv, wear_profile.csv, wear_coefficient.csv, wear_summary.csv         (gearval wear)
-  convergence.csv                                                                    (gearval fem --convergence)
+  convergence.csv, convergence_levels.csv                                            (gearval fem --convergence)
 Writes DIR/report_figures/*.png, DIR/report.md (figures beside it), DIR/report.html (figures
 embedded as base64, self-contained) and DIR/report.json (figure list with status, Table 2 rows),
 which the tests read. A figure whose data is missing is listed with the reason.
@@ -337,6 +337,41 @@ def isolation_section(d):
     return out, md
 
 
+def convergence_section(d):
+    """Per-level k and GCI at the sentinels (convergence_levels.csv of `gearval fem --convergence`)
+    and the coarsest level with GCI <= 1 % at every sentinel, restated from that table."""
+    try:
+        rows = read_csv(d, "convergence_levels.csv", ("sentinel", "level", "k_N_per_m", "gci", "reference_levels"))
+    except Missing as e:  # no directory in the text: reports of copies stay byte-identical
+        why = str(e).split(" in ")[0] if "not found" in str(e) else str(e)
+        return None, [f"**Missing:** {why} (run `gearval fem CASE --convergence`)"]
+    levels = sorted({int(r["level"]) for r in rows})
+    sentinels = list(dict.fromkeys(r["sentinel"] for r in rows))
+    by = {(r["sentinel"], int(r["level"])): r for r in rows}
+    md = ["| sentinel | " + " | ".join(f"L{L}: k [1e8 N/m] (GCI)" for L in levels) + " | reference triplet, order |",
+          "|---|" + "---|" * (len(levels) + 1)]
+    worst = {}
+    for s in sentinels:
+        cells, ref = [], ""
+        for L in levels:
+            r = by.get((s, L))
+            if r is None:
+                cells.append("—")
+                worst[L] = math.inf
+                continue
+            g = num(r["gci"])
+            cells.append(f"{num(r['k_N_per_m']) / 1e8:.4f} ({'n/a' if math.isnan(g) else f'{100 * g:.2f} %'})")
+            worst[L] = max(worst.get(L, 0.0), math.inf if math.isnan(g) else g)
+            ref = f"{r['reference_levels']}, p = {num(r.get('order_reference', 'nan')):.2f}"
+        md.append(f"| {s} | " + " | ".join(cells) + f" | {ref} |")
+    certified = next((L for L in levels if worst.get(L, math.inf) <= 0.01), None)
+    md += ["", ("Coarsest level with GCI ≤ 1 % at every sentinel: **" +
+                (f"L{certified}" if certified is not None else "none") + "**. "
+                "GCI as `fem.gci_reference` attributes it (default finest_triplet: Fs·|k_L − k_ext|/k_L, k_ext the "
+                "Richardson extrapolate of the three finest levels); the sweep's level takes its uncertainty from here.")]
+    return {"levels": levels, "worst_gci": {str(L): worst[L] for L in levels}, "certified_level": certified}, md
+
+
 def tool_versions(gearval_version):
     def probe(cmd, key=""):
         exe = shutil.which(cmd[0])
@@ -423,6 +458,9 @@ def main():
     if iso_md:
         md += ["## Isolation runs", "", "Same comparison with one FE modelling choice changed at a time "
                "(the analytical side is identical):", ""] + iso_md + [""]
+    conv, conv_md = convergence_section(d)
+    manifest["convergence"] = conv
+    md += ["## FE mesh convergence", ""] + conv_md + [""]
     disc_p = os.path.join(d, "discussion.md")
     disc = open(disc_p).read().strip() if os.path.exists(disc_p) else ""
     manifest["discussion"] = bool(disc)
@@ -456,6 +494,7 @@ def main():
     if iso_md:
         h += ["<h2>Isolation runs</h2>", "<p>Same comparison with one FE modelling choice changed at a time "
               "(the analytical side is identical):</p>", md_text_to_html("\n".join(iso_md))]
+    h += ["<h2>FE mesh convergence</h2>", md_text_to_html("\n".join(conv_md))]
     if disc:
         h += ["<h2>Discussion</h2>", md_text_to_html(disc)]
     h += ["<h2>Figures</h2>"] + figs_html

@@ -109,6 +109,29 @@ class Report(unittest.TestCase):
         self.assertIn("| variant_a | 0 | 8.50 |", md)
         self.assertIn("<code>plane</code>", open(os.path.join(d, "report.html")).read())
 
+    def test_mesh_convergence_section(self):
+        self.assertIsNone(self.m["convergence"])  # the fixture has no per-level study
+        self.assertIn("convergence_levels.csv not found", open(os.path.join(self.d, "report.md")).read())
+        d = tempfile.mkdtemp(prefix="gearval_report_conv_")
+        shutil.rmtree(d)
+        shutil.copytree(FIXTURE, d)
+        with open(os.path.join(d, "convergence_levels.csv"), "w") as f:
+            f.write("sentinel,theta_rad,zone_theory,level,elements,k_N_per_m,reference_levels,order_reference,"
+                    "k_extrapolated_N_per_m,gci_finest_triplet,gci_own_triplet,gci\n")
+            for s, th, z, g1, g2 in (("dtp_middle", 0.108, "DTP", 0.004, 0.002), ("stp_middle", 0.304, "STP", 0.012, 0.006),
+                                     ("switch_stp_to_dtp", 0, "DTP", 0.003, 0.001)):
+                f.write(f"{s},{th},{z},1,7000,2.4e8,2/1/0,2,2.39e8,{g1},nan,{g1}\n")
+                f.write(f"{s},{th},{z},2,14000,2.395e8,2/1/0,2,2.39e8,{g2},{g2},{g2}\n")
+        subprocess.run([GEARVAL, "compare", CASE, "--out", d], check=True, stdout=subprocess.DEVNULL)
+        subprocess.run([GEARVAL, "report", d], check=True, stdout=subprocess.DEVNULL)
+        m = json.load(open(os.path.join(d, "report.json")))
+        self.assertEqual(m["convergence"]["levels"], [1, 2])
+        self.assertEqual(m["convergence"]["certified_level"], 2)  # L1 has 1.2 % at the STP middle
+        self.assertAlmostEqual(m["convergence"]["worst_gci"]["1"], 0.012)
+        md = open(os.path.join(d, "report.md")).read()
+        self.assertIn("| stp_middle | 2.4000 (1.20 %) | 2.3950 (0.60 %) | 2/1/0, p = 2.00 |", md)
+        self.assertIn("Coarsest level with GCI ≤ 1 % at every sentinel: **L2**", md)
+
     def test_rerun_is_byte_identical(self):
         d2 = prepared()
         for name in ["report.md", "report.html", "report.json"] + [f"report_figures/{f}.png" for f in EXPECTED]:
