@@ -47,6 +47,11 @@ GciResult grid_convergence(double f1, double f2, double f3, double r21, double r
       p = next;
     }
   }
+  // Diverging: the fine change is as large as the coarse one would be for any p > 0 (the p -> 0
+  // limit of e32/e21 = r21^p (r32^p - 1) / (r21^p - 1) is ln r32 / ln r21). No order is observed;
+  // Celik's |ln|e32/e21|| would report a positive one and a small GCI for changes that grow.
+  g.diverging = g.monotone && std::abs(e32 / e21) <= std::log(r32) / std::log(r21);
+  if (g.diverging) p = 0.5;
   g.order = p;
   const double a21 = std::pow(r21, p) - 1, a32 = std::pow(r32, p) - 1;
   g.extrapolated = f1 + (f1 - f2) / a21;

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "fem/gci.h"
 #include "fem/gear_stiffness.h"
 #include "harness/case_file.h"
 #include "util/atomic_file.h"
@@ -399,6 +400,31 @@ int post_process(const fs::path& case_file, const fs::path& tolerances, const fs
   return 0;
 }
 
+// One line on the FE mesh of a case: the sweep level and what its GCI study certifies
+// (DIR/convergence_levels.csv), so an unconverged reference is visible in the summary.
+std::string mesh_verdict(const std::string& name, const fs::path& dir, int sweep_level) {
+  const fs::path file = dir / "convergence_levels.csv";
+  if (!fs::exists(file)) return fmt::format("{}: FE sweeps at L{}; no convergence study", name, sweep_level);
+  const CsvData d = parse_csv(read_file(file), file.string());
+  std::map<int, std::vector<double>> gci;
+  std::map<std::string, int> sentinels;
+  double worst = -1;
+  std::string worst_at;
+  for (std::size_t r = 0; r < d.rows.size(); ++r) {
+    const int level = static_cast<int>(d.number(r, "level"));
+    const double g = d.number(r, "gci");
+    const std::string& s = d.rows[r][static_cast<std::size_t>(d.column("sentinel"))];
+    gci[level].push_back(g);
+    sentinels[s] = 1;
+    if (level == sweep_level && std::isfinite(g) && g > worst) worst = g, worst_at = s;
+  }
+  const int certified = fem::coarsest_certified_level(gci, sentinels.size(), 0.01);
+  return fmt::format("{}: FE sweeps at L{} (largest GCI there {}); coarsest level with GCI <= 1 % at every "
+                     "sentinel: {}", name, sweep_level,
+                     worst >= 0 ? fmt::format("{:.2f} % at {}", 100 * worst, worst_at) : std::string("n/a"),
+                     certified >= 0 ? fmt::format("L{}", certified) : std::string("none"));
+}
+
 }  // namespace
 
 int run_campaign(const CampaignOptions& o) {
@@ -432,6 +458,10 @@ int run_campaign(const CampaignOptions& o) {
   std::cout << fmt::format("\n{:<20} {:>6} {:>6} {:>7} {:>7}  {}\n", "case", "jobs", "run", "cached",
                            "failed", "gate");
   for (const auto& r : rows) std::cout << r << "\n";
+  for (const auto& name : plan.case_names) {
+    const Case c = load_case(o.out / "cases" / (name + ".toml"));
+    std::cout << mesh_verdict(name, o.out / name, o.level ? *o.level : c.fem.level) << "\n";
+  }
   std::cout << (exit_code == 0   ? std::string("Campaign OK.\n")
                 : exit_code == 1 ? std::string("Campaign finished: gate did not pass (FAIL or INCONCLUSIVE).\n")
                                  : fmt::format("Campaign finished with failed jobs or stages (see "

@@ -278,8 +278,8 @@ std::vector<CaseKey> build_schema() {
                        }));
     s.push_back(real("fem.penalty_factor", 10, "contact penalty K = factor E / h_flank", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
-    s.push_back(integer("fem.level", 2, "mesh level of FE solves: the coarsest level the GCI study certifies (GCI <= 1 % at "
-                        "every sentinel, fem/README.md)", 0, 10,
+    s.push_back(integer("fem.level", 2, "mesh level of FE solves; the GCI study (fem.convergence_levels) says whether it is "
+                        "converged (fem/README.md, \"Mesh convergence\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
     s.push_back(integer("fem.positions", 24, "FE positions per mesh period", 1, 10000,

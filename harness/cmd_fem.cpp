@@ -261,7 +261,7 @@ void analyse_convergence(const Case& c, const std::vector<std::pair<std::string,
   CsvTable t({"sentinel", "theta_rad", "level_fine", "level_medium", "level_coarse", "elements_fine",
               "elements_medium", "elements_coarse", "k_fine_N_per_m", "k_medium_N_per_m", "k_coarse_N_per_m",
               "r21", "r32", "order", "monotone", "k_extrapolated_N_per_m", "gci_fine", "gci_medium",
-              "asymptotic_ratio"});
+              "asymptotic_ratio", "diverging"});
   CsvTable per_level({"sentinel", "theta_rad", "zone_theory", "level", "elements", "k_N_per_m", "reference_levels",
                       "order_reference", "k_extrapolated_N_per_m", "gci_finest_triplet", "gci_own_triplet", "gci"});
   std::map<int, std::vector<double>> gci_by_level;
@@ -284,11 +284,12 @@ void analyse_convergence(const Case& c, const std::vector<std::pair<std::string,
       t.row().add(name).add(th).add(f1.level).add(f2.level).add(f3.level).add(f1.elements).add(f2.elements)
           .add(f3.elements).add(f1.k).add(f2.k).add(f3.k).add(g.r21).add(g.r32).add(g.order)
           .add(std::string(g.monotone ? "yes" : "no")).add(g.extrapolated).add(g.gci_fine).add(g.gci_medium)
-          .add(g.asymptotic_ratio);
+          .add(g.asymptotic_ratio).add(std::string(g.diverging ? "yes" : "no"));
       std::cout << fmt::format("{:>18} L{}/{}/{}: k = {:.5e} / {:.5e} / {:.5e} N/m, p = {:.2f}{}, k_ext = {:.5e}, "
                                "GCI_fine = {:.3f} %\n",
                                name, f1.level, f2.level, f3.level, f1.k, f2.k, f3.k, g.order,
-                               g.monotone ? "" : " (oscillatory)", g.extrapolated, 100 * g.gci_fine);
+                               g.diverging ? " (diverging: changes do not shrink)" : g.monotone ? "" : " (oscillatory)",
+                               g.extrapolated, 100 * g.gci_fine);
     }
     if (solved.size() < 3) {
       std::cout << fmt::format("{:>18}: {} level(s) solved, no GCI\n", name, solved.size());

@@ -12,7 +12,9 @@ case_file=$src/cases/chen2021.toml
 
 "$gearval" fem "$case_file" --convergence --from-solutions "$fixture/convergence_solutions.csv" \
   --out "$work/finest" > "$work/finest.log"
-cmp "$work/finest/convergence.csv" "$fixture/convergence.csv"
+# (the fixture predates the last column, diverging: none of its triplets diverge)
+cmp <(cut -d, -f1-19 "$work/finest/convergence.csv") "$fixture/convergence.csv"
+[[ $(cut -d, -f20 "$work/finest/convergence.csv" | sort -u | tr '\n' ' ') == "diverging no " ]]
 grep -q "finest_triplet" "$work/finest.log"
 ls "$work/finest/work" 2>/dev/null && { echo "re-analysis must not solve"; exit 1; }
 

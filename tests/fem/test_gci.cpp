@@ -71,3 +71,21 @@ TEST_CASE("Coarsest level certified at every sentinel", "[fem][gci]") {
   CHECK(coarsest_certified_level(gci, 4, 0.01) == -1);
   CHECK(coarsest_certified_level({}, 4, 0.01) == -1);
 }
+
+TEST_CASE("A sequence whose changes grow under refinement is diverging, not converged", "[fem][gci]") {
+  // chen2021 at theta = 0, levels 4/3/2 (fem/README.md): k rises by 0.15 % and then by 0.34 %.
+  // Celik's |ln|e32/e21|| alone gives p = 2.35 and GCI 0.35 %; the changes do not shrink.
+  const double r21 = 1.3976, r32 = 1.3857;
+  const auto g = grid_convergence(2.31836e8, 2.31041e8, 2.30688e8, r21, r32);
+  CHECK(g.monotone);
+  CHECK(g.diverging);
+  CHECK(g.order == 0.5);
+  const double a21 = std::pow(r21, 0.5) - 1;
+  CHECK(g.gci_fine == near(1.25 * (2.31836e8 - 2.31041e8) / 2.31836e8 / a21, 1e-12));
+  CHECK(g.gci_fine > 0.02);
+  // Equal ratios: the boundary is |e32| = |e21|; just inside it the sequence converges.
+  CHECK(grid_convergence(1.0, 1.1, 1.2, 1.5, 1.5).diverging);
+  CHECK_FALSE(grid_convergence(1.0, 1.1, 1.2001, 1.5, 1.5).diverging);
+  CHECK(grid_convergence(1.0, 1.1, 1.15, 1.5, 1.5).diverging);  // the change halves... the wrong way
+  CHECK_FALSE(grid_convergence(1.0, 1.1, 1.0, 1.5, 1.5).diverging);  // oscillatory, flagged as such
+}
