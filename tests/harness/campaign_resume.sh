@@ -19,6 +19,9 @@ total=$("$gearval" campaign "$case" --out "$work/dry" "${small[@]}" --dry-run | 
 word=$(grep -o '^Gate [A-Z]*' "$work/a/chen2021/logs/gate.log" | awk '{print $2}')
 grep -Eq "^chen2021 .* $word\$" "$work/a.log" ||
   { echo "FAIL: campaign summary does not show the gate verdict '$word'"; tail -n 5 "$work/a.log"; exit 1; }
+# ... and the FE mesh verdict: here the sweep level and that no GCI study ran (--no-convergence).
+grep -q "^chen2021: FE sweeps at L0; no convergence study$" "$work/a.log" ||
+  { echo "FAIL: campaign summary lacks the FE mesh line"; tail -n 5 "$work/a.log"; exit 1; }
 
 echo "== run killed with SIGKILL after the first finished job, then resumed"
 "$gearval" campaign "$case" --out "$work/b" "${small[@]}" > "$work/b1.log" 2>&1 &
