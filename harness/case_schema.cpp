@@ -364,6 +364,11 @@ std::vector<CaseKey> build_schema() {
                      "element size at the kinematic contact points, relative to the built-in one (0.4 mm "
                      "at level 0 for m = 4.5 mm)", "", 1, 0, 1,
                      [](Case& c, double v) { c.mesh.contact_size_factor = v; }));
+    s.push_back(real("mesh.tip_edge_radius_mm", 0,
+                     "round on both tip corners of every meshed tooth; 0 = sharp, the analytical model's "
+                     "tooth (a sharp corner on a flank is a singular contact: fem/README.md)", "m", 1e-3, 0, 2,
+                     [](Case& c, double v) { c.mesh.tip_edge_radius = v; }));
+    s.back().min_exclusive = false;
     s.push_back(choice("mesh.geometry", "generated",
                        "tooth outline: rack-generated, or the analytical idealisation (seed App. B)",
                        {"generated", "idealised"}, [](Case& c, const std::string& v) {

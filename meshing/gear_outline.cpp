@@ -149,6 +149,56 @@ double FlankWearProfile::depth(double xi) const {
   return 0.0;
 }
 
+EdgeRound edge_round(const std::function<Point2(double)>& flank, double roll_top, double roll_min,
+                     double tip_radius, double radius, const std::string& gear) {
+  // Inward normal: the unit normal that moves a flank point towards the tooth axis (the upper
+  // flank has a positive polar angle in the tooth frame).
+  auto centre_at = [&](double xi) {
+    const double d = 1e-7;
+    const Point2 a = flank(xi - d), b = flank(xi + d), p = flank(xi);
+    double tx = b[0] - a[0], ty = b[1] - a[1];
+    const double l = std::hypot(tx, ty);
+    tx /= l, ty /= l;
+    Point2 n{ty, -tx};
+    const Point2 q{p[0] + 1e-6 * n[0], p[1] + 1e-6 * n[1]};
+    if (std::atan2(q[1], q[0]) > std::atan2(p[1], p[0])) n = {-n[0], -n[1]};
+    return Point2{p[0] + radius * n[0], p[1] + radius * n[1]};
+  };
+  // The centre lies on the circle of radius R_a - rho: f > 0 at the tip, < 0 further down.
+  auto f = [&](double xi) {
+    const Point2 c = centre_at(xi);
+    return std::hypot(c[0], c[1]) - (tip_radius - radius);
+  };
+  double hi = roll_top, lo = roll_top;
+  const double step = 0.02 * (roll_top - roll_min);
+  while (f(lo) > 0) {
+    lo -= step;
+    if (lo <= roll_min || f(hi) <= 0)
+      throw InputError(fmt::format("{}: a tip edge radius of {:.4g} mm does not fit the tooth tip "
+                                   "(mesh.tip_edge_radius_mm too large for this tooth)", gear, radius * 1e3));
+  }
+  for (int it = 0; it < 200; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) > 0 ? hi : lo) = mid;
+  }
+  EdgeRound r;
+  r.roll = 0.5 * (lo + hi);
+  r.centre = centre_at(r.roll);
+  r.flank_point = flank(r.roll);
+  const double rc = std::hypot(r.centre[0], r.centre[1]);
+  r.tip_point = {r.centre[0] * tip_radius / rc, r.centre[1] * tip_radius / rc};
+  r.angle_tip = std::atan2(r.tip_point[1] - r.centre[1], r.tip_point[0] - r.centre[0]);
+  r.angle_flank = std::atan2(r.flank_point[1] - r.centre[1], r.flank_point[0] - r.centre[0]);
+  while (r.angle_flank < r.angle_tip) r.angle_flank += 2 * pi;
+  if (r.angle_flank - r.angle_tip >= pi)
+    throw InputError(fmt::format("{}: tip edge round of {:.4g} mm turns by more than 180 deg", gear, radius * 1e3));
+  // The tip land must survive: the round's tip point below the tooth axis would eat it.
+  if (!(r.tip_point[1] > 0))
+    throw InputError(fmt::format("{}: a tip edge radius of {:.4g} mm consumes the whole tip land "
+                                 "(mesh.tip_edge_radius_mm too large)", gear, radius * 1e3));
+  return r;
+}
+
 GearOutline build_outline(const OutlineSpec& spec) {
   const analytic::ToothProfile& tp = *spec.profile;
   const analytic::GearGeometry& g = tp.gear();
@@ -210,6 +260,43 @@ GearOutline build_outline(const OutlineSpec& spec) {
     upper_tip_angle = std::atan2(p[1], p[0]);
   }
 
+  // Tip edge rounds: healthy (coast side, mirrored) and drive side (worn flank if worn).
+  const double rho = spec.tip_edge_radius;
+  EdgeRound round_coast, round_drive;
+  double xi_coast_top = tip_roll, lower_tip_angle = tp.tip_angle();
+  if (rho > 0) {
+    round_coast = edge_round([&tp](double xi) { return tp.involute(xi); }, tip_roll, tp.involute_roll_min(),
+                             g.tip_radius, rho, spec.name);
+    round_drive = edge_round(drive_local, xi_top, tp.involute_roll_min(), g.tip_radius, rho, spec.name);
+    xi_coast_top = round_coast.roll;
+    lower_tip_angle = std::atan2(round_coast.tip_point[1], round_coast.tip_point[0]);
+    xi_top = round_drive.roll;
+    upper_tip_angle = std::atan2(round_drive.tip_point[1], round_drive.tip_point[0]);
+  }
+  // Arc of an edge round in the global frame, traversed counter-clockwise along the outline.
+  auto round_curve = [&](const EdgeRound& r, bool coast, int label, bool fine, double spacing, auto glob) {
+    OutlineCurve c;
+    c.role = CurveRole::tip;
+    c.tooth = label;
+    c.fine = fine;
+    // Drive side: from the tip point to the flank point (about the centre, counter-clockwise);
+    // coast side: the mirror image, from flank point to tip point.
+    const double a0 = coast ? r.angle_flank : r.angle_tip, a1 = coast ? r.angle_tip : r.angle_flank;
+    const Point2 ctr = r.centre;
+    c.exact = [ctr, rho, a0, a1, coast, glob](double t) {
+      const double a = a0 + (a1 - a0) * t;
+      const Point2 q{ctr[0] + rho * std::cos(a), ctr[1] + rho * std::sin(a)};
+      return glob(coast ? mirror(q) : q);
+    };
+    const int n = std::max(5, static_cast<int>(std::ceil(rho * std::abs(a1 - a0) / spacing)) + 1);
+    for (int i = 0; i < n; ++i) {
+      const double t = static_cast<double>(i) / (n - 1);
+      c.params.push_back(t);
+      c.points.push_back(c.exact(t));
+    }
+    return c;
+  };
+
   // Present teeth in counter-clockwise order (far teeth may be removed).
   std::vector<ToothPlacement> present;
   for (const auto& t : spec.teeth)
@@ -235,7 +322,7 @@ GearOutline build_outline(const OutlineSpec& spec) {
       if (seg.kind == analytic::SegmentKind::involute) {
         c.role = CurveRole::coast_flank;
         c.exact = [&tp, glob](double xi) { return glob(mirror(tp.involute(xi))); };
-        for (double xi : involute_rolls(tp.involute_roll_min(), tp.tip_roll(), rb, spacing)) {
+        for (double xi : involute_rolls(tp.involute_roll_min(), xi_coast_top, rb, spacing)) {
           c.params.push_back(xi);
           c.points.push_back(c.exact(xi));
         }
@@ -257,8 +344,14 @@ GearOutline build_outline(const OutlineSpec& spec) {
     // too: fem/ may extend contact over them (tip-corner contact near the zone switches).
     const bool surfaced = contains(spec.surface_labels, label);
     const std::size_t tip_first = out.curves.size();
-    add_arcs(out.curves, CurveRole::tip, label, fine, C, g.tip_radius, ang - tp.tip_angle(),
+    if (rho > 0) out.curves.push_back(round_curve(round_coast, true, label, fine, spacing, glob));
+    add_arcs(out.curves, CurveRole::tip, label, fine, C, g.tip_radius, ang - lower_tip_angle,
              ang + upper_tip_angle, spacing);
+    if (rho > 0) {
+      out.curves.push_back(round_curve(round_drive, false, label, fine, spacing, glob));
+      if (surfaced)  // the corners that touch near the zone switches get the contact mesh size
+        for (const Point2& q : {round_drive.tip_point, round_drive.flank_point}) out.refine_points.push_back(glob(q));
+    }
     if (surfaced)
       for (std::size_t i = tip_first; i < out.curves.size(); ++i)
         out.curves[i].surface = fmt::format("{}_tip_{}", spec.name, label);

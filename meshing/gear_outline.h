@@ -75,7 +75,20 @@ struct OutlineSpec {
   std::vector<int> surface_labels;     // teeth whose drive flank gets a contact surface
   std::vector<std::pair<int, double>> split_rolls;  // (label, roll): vertex on the drive flank
   double spacing_fine = 0.2e-3, spacing_coarse = 1e-3;  // spline sample spacing [m]
+  double tip_edge_radius = 0;  // [m] round on both tip corners of every tooth; 0 = sharp
 };
+
+// A circular round of radius rho tangent to the upper (drive) flank X(xi) and to the tip circle,
+// in the tooth frame: the flank ends at `roll`, the tip circle starts at `tip_point`.
+struct EdgeRound {
+  double roll = 0;
+  Point2 centre{}, flank_point{}, tip_point{};
+  double angle_tip = 0, angle_flank = 0;  // about the centre, counter-clockwise from tip to flank
+};
+// Throws InputError if the round does not fit on the flank below `roll_top` (the flank's end on
+// the tip circle).
+EdgeRound edge_round(const std::function<Point2(double)>& flank, double roll_top, double roll_min,
+                     double tip_radius, double radius, const std::string& gear);
 
 // Builds the outline; throws InputError if the worn flank would fold (wear deeper than the
 // radius of curvature, or steeper than the profile).

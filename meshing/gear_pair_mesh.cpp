@@ -427,6 +427,14 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
     return h;
   };
 
+  // Where the healthy involutes end: at the tip circle, or below it where a tip edge round starts.
+  auto involute_end = [&](const analytic::ToothProfile& tp, const char* gear) {
+    if (!(st.tip_edge_radius > 0)) return tp.tip_roll();
+    return edge_round([&tp](double xi) { return tp.involute(xi); }, tp.tip_roll(), tp.involute_roll_min(),
+                      tp.gear().tip_radius, st.tip_edge_radius, fmt::format("{}: {}", context, gear))
+        .roll;
+  };
+  const double involute_end_p = involute_end(*tp_p, "pinion"), involute_end_w = involute_end(*tp_w, "wheel");
   // Potential contact pairs: the next to enter (-1), the entering (0), the leaving (1).
   for (int j = -1; j <= 1; ++j) {
     ContactPair cp;
@@ -438,9 +446,9 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
     const double eps = 1e-12;
     cp.on_flanks = cp.in_contact &&
                    cp.kinematics.roll_pinion >= tp_p->involute_roll_min() - eps &&
-                   cp.kinematics.roll_pinion <= tp_p->tip_roll() + eps &&
+                   cp.kinematics.roll_pinion <= involute_end_p + eps &&
                    cp.kinematics.roll_wheel >= tp_w->involute_roll_min() - eps &&
-                   cp.kinematics.roll_wheel <= tp_w->tip_roll() + eps;
+                   cp.kinematics.roll_wheel <= involute_end_w + eps;
     cp.pinion_surface = fmt::format("pinion_flank_{}", j);
     cp.wheel_surface = fmt::format("wheel_flank_{}", j);
     if (cp.in_contact && !cp.on_flanks)
@@ -517,6 +525,7 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
     // curve then inverted level-5 quad8 elements next to the fine teeth.
     s->spacing_fine = 0.02 * params.module;
     s->spacing_coarse = 0.02 * params.module;
+    s->tip_edge_radius = st.tip_edge_radius;
   }
   sp.wear = wp;
   sw.wear = ww;

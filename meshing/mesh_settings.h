@@ -32,6 +32,10 @@ struct MeshSettings {
   // Element size at the kinematic contact points relative to the built-in 0.4 m/4.5 at level 0
   // (the Hertz half-width at the case load is ~0.2-0.3 mm, two or three level-2 elements).
   double contact_size_factor = 0.35;  // fem/README.md, "Contact refinement"
+  // Round on both tip corners of every tooth [m]; 0 = sharp corners, the tooth the analytical
+  // model integrates. A sharp corner bearing on a flank is a singular contact with no mesh limit
+  // (fem/README.md, "Verdict on convergence"); real gears are edge-broken.
+  double tip_edge_radius = 0;
 };
 
 // Ratio between the element sizes of consecutive levels (>= 1.3 for Roache's GCI; sqrt 2

@@ -2,6 +2,7 @@
 // surfaces against the meshing kinematics, drive-flank gaps, worn flank offsets, refinement
 // levels, determinism, and errors instead of crashes.
 #include <cmath>
+#include <memory>
 #include <set>
 
 #include "analytic/wear_state.h"
@@ -376,4 +377,64 @@ TEST_CASE("contact_size_factor scales the flank elements at the kinematic contac
   CHECK(h1 <= 0.4e-3 * 1.1);
   CHECK(h1 >= 0.2e-3);
   CHECK(h05 / h1 == Approx(0.5).epsilon(0.25));
+}
+
+TEST_CASE("a tip edge round is tangent to the flank and to the tip circle", "[mesh]") {
+  // Exact geometry on the Table 1 pinion's involute: the round's centre is rho from the flank
+  // point along the flank normal and R_a - rho from the gear centre.
+  const analytic::GearPair pair(table1());
+  const auto tp = std::make_unique<analytic::ToothProfile>(pair.pinion(), analytic::ToothProfileOptions{});
+  const double Ra = pair.pinion().tip_radius, rho = 0.25e-3;
+  const auto flank = [&](double xi) { return tp->involute(xi); };
+  const EdgeRound r = edge_round(flank, tp->tip_roll(), tp->involute_roll_min(), Ra, rho, "pinion");
+  CHECK(r.roll < tp->tip_roll());
+  CHECK(std::hypot(r.centre[0], r.centre[1]) == gearval::test::near(Ra - rho, 1e-9));
+  CHECK(std::hypot(r.tip_point[0], r.tip_point[1]) == gearval::test::near(Ra, 1e-12));
+  CHECK(std::hypot(r.flank_point[0] - r.centre[0], r.flank_point[1] - r.centre[1]) == gearval::test::near(rho, 1e-9));
+  // Tangency: the radius at the flank point is normal to the involute there.
+  const Point2 n = tp->involute_normal(r.roll);
+  const double rx = (r.flank_point[0] - r.centre[0]) / rho, ry = (r.flank_point[1] - r.centre[1]) / rho;
+  CHECK(std::abs(rx * n[0] + ry * n[1]) == Approx(1.0).epsilon(1e-6));
+  CHECK(r.angle_flank > r.angle_tip);
+  CHECK(r.angle_flank - r.angle_tip < 3.14159265358979 / 2);
+  // A round wider than the tip land is an input error naming the key.
+  CHECK_THROWS_WITH(edge_round(flank, tp->tip_roll(), tp->involute_roll_min(), Ra, 3e-3, "pinion"),
+                    Catch::Contains("mesh.tip_edge_radius_mm"));
+}
+
+TEST_CASE("tip_edge_radius rounds the meshed tip corners and moves the involute end", "[mesh]") {
+  MeshRequest r = request(0.3);
+  r.settings.tip_edge_radius = 0.25e-3;
+  const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
+  const analytic::GearPair pair(table1());
+  const Point2 c = model.pinion_centre;
+  const double Ra = pair.pinion().tip_radius;
+  // Boundary nodes of the pinion's fine teeth reach the tip circle only on the tip land: no node
+  // sits on the sharp corner any more, so the largest radius over the drive flank surface of
+  // pair 0 is below R_a by the round (the flank ends at the round's tangent point).
+  double r_max = 0;
+  const Mesh& m = model.mesh;
+  for (const Face& f : m.surfaces.at("pinion_flank_0")) {
+    const Element& e = m.elements[f.element - 1];
+    const int nc = face_count(e.type);
+    for (int k : {f.face - 1, f.face % nc}) {
+      const Node& a = m.nodes[e.nodes[k] - 1];
+      r_max = std::max(r_max, std::hypot(a.x - c[0], a.y - c[1]));
+    }
+  }
+  CHECK(r_max < Ra - 0.02e-3);
+  CHECK(r_max > Ra - 0.25e-3);
+  // The sharp reading keeps the flank up to the tip circle.
+  MeshRequest sharp = request(0.3);
+  const GearPairModel m0 = build_gear_pair_mesh(table1(), sharp, "test");
+  double r0 = 0;
+  for (const Face& f : m0.mesh.surfaces.at("pinion_flank_0")) {
+    const Element& e = m0.mesh.elements[f.element - 1];
+    const int nc = face_count(e.type);
+    for (int k : {f.face - 1, f.face % nc}) {
+      const Node& a = m0.mesh.nodes[e.nodes[k] - 1];
+      r0 = std::max(r0, std::hypot(a.x - m0.pinion_centre[0], a.y - m0.pinion_centre[1]));
+    }
+  }
+  CHECK(r0 == gearval::test::near(Ra, 1e-9));
 }
