@@ -364,6 +364,10 @@ std::vector<CaseKey> build_schema() {
                      "element size at the kinematic contact points, relative to the built-in one (0.4 mm "
                      "at level 0 for m = 4.5 mm)", "", 1, 0, 1,
                      [](Case& c, double v) { c.mesh.contact_size_factor = v; }));
+    s.push_back(flag("mesh.refine_off_flank_contact", false,
+                     "refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic "
+                        "contact lies off the involutes (undercut): the contact-point size has no vertex there",
+                        [](Case& c, bool v) { c.mesh.refine_off_flank_contact = v; }));
     s.push_back(real("mesh.tip_edge_radius_mm", 0,
                      "round on both tip corners of every meshed tooth; 0 = sharp, the analytical model's "
                      "tooth (a sharp corner on a flank is a singular contact: fem/README.md)", "m", 1e-3, 0, 2,

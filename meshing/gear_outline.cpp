@@ -380,6 +380,8 @@ GearOutline build_outline(const OutlineSpec& spec) {
         }
         out.curves.push_back(std::move(c));
       }
+      if (contains(spec.end_refine_labels, label))
+        for (double xi : {xi_top, tp.involute_roll_min()}) out.refine_points.push_back(glob(drive_local(xi)));
     }
     // Upper fillet / straight root.
     for (const auto& seg : half) {

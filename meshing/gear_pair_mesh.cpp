@@ -526,6 +526,9 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
     s->spacing_fine = 0.02 * params.module;
     s->spacing_coarse = 0.02 * params.module;
     s->tip_edge_radius = st.tip_edge_radius;
+    if (st.refine_off_flank_contact)
+      for (const auto& cp : model.pairs)
+        if (cp.in_contact && !cp.on_flanks) s->end_refine_labels.push_back(cp.pair);
   }
   sp.wear = wp;
   sw.wear = ww;

@@ -36,6 +36,10 @@ struct MeshSettings {
   // model integrates. A sharp corner bearing on a flank is a singular contact with no mesh limit
   // (fem/README.md, "Verdict on convergence"); real gears are edge-broken.
   double tip_edge_radius = 0;
+  // Refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic contact
+  // lies off the involutes (the undercut c* = 0.5 pinion at the STP->DTP switch), where the
+  // contact-point refinement has no vertex to sit on.
+  bool refine_off_flank_contact = false;
 };
 
 // Ratio between the element sizes of consecutive levels (>= 1.3 for Roache's GCI; sqrt 2
