@@ -364,7 +364,7 @@ std::vector<CaseKey> build_schema() {
                      "element size at the kinematic contact points, relative to the built-in one (0.4 mm "
                      "at level 0 for m = 4.5 mm)", "", 1, 0, 1,
                      [](Case& c, double v) { c.mesh.contact_size_factor = v; }));
-    s.push_back(flag("mesh.refine_off_flank_contact", false,
+    s.push_back(flag("mesh.refine_off_flank_contact", true,
                      "refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic "
                         "contact lies off the involutes (undercut): the contact-point size has no vertex there",
                         [](Case& c, bool v) { c.mesh.refine_off_flank_contact = v; }));

@@ -38,8 +38,9 @@ struct MeshSettings {
   double tip_edge_radius = 0;
   // Refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic contact
   // lies off the involutes (the undercut c* = 0.5 pinion at the STP->DTP switch), where the
-  // contact-point refinement has no vertex to sit on.
-  bool refine_off_flank_contact = false;
+  // contact-point refinement has no vertex to sit on: without it that switch did not converge up
+  // to level 4 (fem/README.md, "Verdict on convergence").
+  bool refine_off_flank_contact = true;
 };
 
 // Ratio between the element sizes of consecutive levels (>= 1.3 for Roache's GCI; sqrt 2
