@@ -10,6 +10,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -407,7 +408,7 @@ std::string mesh_verdict(const std::string& name, const fs::path& dir, int sweep
   if (!fs::exists(file)) return fmt::format("{}: FE sweeps at L{}; no convergence study", name, sweep_level);
   const CsvData d = parse_csv(read_file(file), file.string());
   std::map<int, std::vector<double>> gci;
-  std::map<std::string, int> sentinels;
+  std::set<std::string> sentinels;
   double worst = -1;
   std::string worst_at;
   for (std::size_t r = 0; r < d.rows.size(); ++r) {
@@ -415,7 +416,7 @@ std::string mesh_verdict(const std::string& name, const fs::path& dir, int sweep
     const double g = d.number(r, "gci");
     const std::string& s = d.rows[r][static_cast<std::size_t>(d.column("sentinel"))];
     gci[level].push_back(g);
-    sentinels[s] = 1;
+    sentinels.insert(s);
     if (level == sweep_level && std::isfinite(g) && g > worst) worst = g, worst_at = s;
   }
   const int certified = fem::coarsest_certified_level(gci, sentinels.size(), 0.01);

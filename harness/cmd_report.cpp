@@ -287,7 +287,7 @@ void run_compare(const CompareOptions& o) {
   const fs::path levels_file = conv_file.parent_path() / "convergence_levels.csv";
   const bool per_level = o.convergence.empty() ? fs::exists(levels_file)
                                                : conv_file.filename() == "convergence_levels.csv";
-  const fs::path gci_file = per_level ? (o.convergence.empty() ? levels_file : conv_file) : conv_file;
+  const fs::path gci_file = per_level && o.convergence.empty() ? levels_file : conv_file;
   const auto sentinels = per_level ? read_convergence_levels(gci_file) : read_convergence(conv_file, pair);
 
   // 1. One comparison per wear state present in the FE results.

@@ -86,6 +86,6 @@ TEST_CASE("A sequence whose changes grow under refinement is diverging, not conv
   // Equal ratios: the boundary is |e32| = |e21|; just inside it the sequence converges.
   CHECK(grid_convergence(1.0, 1.1, 1.2, 1.5, 1.5).diverging);
   CHECK_FALSE(grid_convergence(1.0, 1.1, 1.2001, 1.5, 1.5).diverging);
-  CHECK(grid_convergence(1.0, 1.1, 1.15, 1.5, 1.5).diverging);  // the change halves... the wrong way
+  CHECK(grid_convergence(1.0, 1.1, 1.15, 1.5, 1.5).diverging);  // the coarse change is half the fine one
   CHECK_FALSE(grid_convergence(1.0, 1.1, 1.0, 1.5, 1.5).diverging);  // oscillatory, flagged as such
 }
