@@ -46,7 +46,7 @@ struct PositionRequest {
   double theta = 0;                           // pinion rotation [rad] (GearPair convention)
   double cycles = 0;                          // label of the wear state [pinion revolutions]
   const analytic::WearState* wear = nullptr;  // nullptr = healthy
-  int level = 2;                              // mesh level
+  int level = 1;                              // mesh level (fem.level)
 };
 
 struct PairResult {
