@@ -480,7 +480,7 @@ std::vector<double> period_positions(const analytic::GearPair& pair, int n) {
     return t;
   }
   const int m = n - 4;
-  const double eps = 0.02 * P;
+  const double eps = switch_offset_fraction * P;
   std::vector<double> t;
   for (int i = 0; i < m; ++i) t.push_back(i * P / m);
   for (double x : {eps, td - eps, td + eps, P - eps}) t.push_back(x);

@@ -46,7 +46,7 @@ struct PositionRequest {
   double theta = 0;                           // pinion rotation [rad] (GearPair convention)
   double cycles = 0;                          // label of the wear state [pinion revolutions]
   const analytic::WearState* wear = nullptr;  // nullptr = healthy
-  int level = 1;                              // mesh level (fem.level)
+  int level = 2;                              // mesh level (fem.level)
 };
 
 struct PairResult {
@@ -91,7 +91,9 @@ PositionResult solve_position(const Case& c, const PositionRequest& request);
 ContactFormulation contact_formulation(const Case& c);
 
 // Positions of one mesh period for a sweep of n positions [rad]: a uniform grid of n - 4 points
-// plus points just inside and outside both zone switches (n < 5: uniform only).
+// plus points switch_offset_fraction of a period inside and outside both zone switches (n < 5:
+// uniform only).
+inline constexpr double switch_offset_fraction = 0.02;
 std::vector<double> period_positions(const analytic::GearPair& pair, int n);
 
 // Contact set-up, exposed for tests. The surface one gear's side of pair `pair` uses: `flank`

@@ -105,10 +105,15 @@ Plan plan_campaign(const CampaignOptions& o) {
       conv.cycles = 0;
       conv.label = fmt::format("{} fem convergence", c.name);
       conv.key = sha256_hex("convergence\n" + base);
-      conv.args = {"fem", case_path.string(), "--convergence", "--out", "{out}", "-j", "1"};
+      // The study is the campaign's longest job (30 solves, ~32 core-minutes for chen2021): run
+      // on one core it is the critical path, so locally it solves up to -j of them at once, each
+      // counted against the memory budget. (Slurm gives every job one CPU.) -j does not change its
+      // results, so it is not in the cache key.
+      const int study_jobs = o.executor == "local" ? std::clamp(o.jobs, 1, 4) : 1;
+      conv.args = {"fem", case_path.string(), "--convergence", "--out", "{out}", "-j", std::to_string(study_jobs)};
       conv.outputs = {"convergence.csv"};
       conv.timeout_s = 4 * 3600;
-      conv.memory_mb = 4096;  // ccx peak RSS at level 4: ~3.3 GB (fem/README.md)
+      conv.memory_mb = 4096.0 * study_jobs;  // ccx peak RSS at level 4: ~3.6 GB (fem/README.md)
       plan.jobs.push_back(conv);
     }
     const int level = o.level ? *o.level : c.fem.level;

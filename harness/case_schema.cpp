@@ -278,7 +278,7 @@ std::vector<CaseKey> build_schema() {
                        }));
     s.push_back(real("fem.penalty_factor", 10, "contact penalty K = factor E / h_flank", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
-    s.push_back(integer("fem.level", 1, "mesh level of FE solves; 1 is the coarsest level the GCI study (fem.convergence_levels) "
+    s.push_back(integer("fem.level", 2, "mesh level of FE solves; 2 is the coarsest level the GCI study (fem.convergence_levels) "
                         "certifies at <= 1 % for both Table 1 readings (fem/README.md, \"Mesh convergence\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
@@ -338,7 +338,7 @@ std::vector<CaseKey> build_schema() {
   // [mesh]: gear-pair meshing with Gmsh (meshing/mesh_settings.h).
   {
     using meshing::ElementType;
-    s.push_back(integer("mesh.level", 1,
+    s.push_back(integer("mesh.level", 2,
                         "mesh-size level of gearval mesh (FE solves use fem.level): 0 coarsest, each level "
                         "divides all sizes by sqrt(2)", 0, 12,
                         [](Case& c, long long v) { c.mesh.level = static_cast<int>(v); }));

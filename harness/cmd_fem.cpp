@@ -191,8 +191,14 @@ struct StudySolve {
 
 // DTP middle, STP middle and both kinematic zone changes.
 std::vector<std::pair<std::string, double>> study_sentinels(const analytic::GearPair& pair) {
-  const double P = pair.mesh_period(), td = pair.dtp_duration();
-  return {{"dtp_middle", 0.5 * td}, {"stp_middle", 0.5 * (td + P)}, {"switch_stp_to_dtp", 0.0}, {"switch_dtp_to_stp", td}};
+  const double P = pair.mesh_period(), td = pair.dtp_duration(), eps = fem::switch_offset_fraction * P;
+  // The two load-extended positions are sweep positions on the STP side of both switches, where
+  // the leaving or entering pair's tip corner still carries load (theory STP, FE DTP): the
+  // hardest contact state of a sweep, which the four sentinels at the kinematic zones miss
+  // (L1 there was 1-2 % off L4, the others < 0.8 %; fem/README.md).
+  return {{"dtp_middle", 0.5 * td},          {"stp_middle", 0.5 * (td + P)},
+          {"switch_stp_to_dtp", 0.0},         {"switch_dtp_to_stp", td},
+          {"extended_dtp_after_switch", td + eps}, {"extended_dtp_before_switch", P - eps}};
 }
 
 std::string solutions_csv(const std::vector<StudySolve>& solves) {
@@ -332,6 +338,22 @@ void analyse_convergence(const Case& c, const std::vector<std::pair<std::string,
                              c.fem.level);
   else
     std::cout << "No level reached GCI <= 1 % at every sentinel: refine further (--levels).\n";
+  // The sweep level is a case setting, the study a measurement: say so when they disagree.
+  const auto at = gci_by_level.find(c.fem.level);
+  const bool counted_all = at != gci_by_level.end() && at->second.size() == sentinels.size() &&
+                           std::all_of(at->second.begin(), at->second.end(), [](double g) { return std::isfinite(g); });
+  const bool sweep_certified =
+      counted_all && std::all_of(at->second.begin(), at->second.end(), [](double g) { return g <= 0.01; });
+  const std::string hint = chosen >= 0 ? fmt::format("set fem.level = {}", chosen) : "refine further (--levels)";
+  if (!counted_all)
+    std::cerr << fmt::format("gearval fem: warning: this study gives no GCI at every sentinel for fem.level = {}: "
+                             "{}\n", c.fem.level, hint);
+  else if (!sweep_certified)
+    std::cerr << fmt::format("gearval fem: warning: fem.level = {} is not certified by this study (GCI > 1 % at a "
+                             "sentinel): {}\n", c.fem.level, hint);
+  else if (chosen < c.fem.level)
+    std::cerr << fmt::format("gearval fem: note: fem.level = {} is certified, and so is the coarser level {}\n",
+                             c.fem.level, chosen);
 }
 
 void convergence(const Case& c, const FemOptions& o, const std::vector<int>& levels, const fs::path& out) {

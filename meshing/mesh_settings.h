@@ -20,7 +20,7 @@ enum class FarTeeth {
 };
 
 struct MeshSettings {
-  int level = 1;                       // mesh-size level: level 0 coarsest, every level divides
+  int level = 2;                       // mesh-size level: level 0 coarsest, every level divides
                                        // all sizes by level_ratio (systematic refinement for GCI)
   ElementType element = ElementType::quad4;  // quad-dominant for quad4/quad8 (a few triangles
                                              // remain where Blossom recombination cannot pair)

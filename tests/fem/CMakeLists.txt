@@ -12,3 +12,7 @@ add_test(NAME convergence_reanalysis
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/convergence_reanalysis.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
           ${GEARVAL_PYTHON} ${CMAKE_BINARY_DIR}/test_work/convergence_reanalysis)
 set_tests_properties(convergence_reanalysis PROPERTIES LABELS unit)
+add_test(NAME default_level_certified
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/default_level_certified.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test_work/default_level_certified)
+set_tests_properties(default_level_certified PROPERTIES LABELS unit)
