@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# The default FE level is a measured choice: for both Table 1 readings, the shipped convergence
-# study (reports/results/<case>/convergence_solutions.csv, levels 0-4, six sentinels) must certify fem.level as
-# the coarsest level with GCI <= 1 % at every sentinel. Fails when the default or the study moves
-# without the other. Also checks the warning gearval prints for a level the study does not certify.
+# The default FE level is a measured choice. chen2021's shipped convergence study
+# (reports/results/chen2021/convergence_solutions.csv, levels 0-4, six sentinels) must certify
+# fem.level as the coarsest level with GCI <= 1 % at every sentinel: fails when the default or the
+# study moves without the other. chen2021_c025's study is a recorded verdict: its two load-extended
+# sentinels reach 1 % at no level up to 4 (fem/README.md), so the tool must say so, and this test
+# fails (to be updated) the day that changes. Also checks the warning for an uncertified level.
 set -euo pipefail
 gearval=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-for name in chen2021 chen2021_c025; do
+for name in chen2021; do
   study=$src/reports/results/$name/convergence_solutions.csv
   "$gearval" fem "$src/cases/$name.toml" --convergence --from-solutions "$study" --out "$work/$name" \
     > "$work/$name.log" 2> "$work/$name.err"
@@ -18,6 +20,18 @@ for name in chen2021 chen2021_c025; do
   ! grep -q "warning\|note" "$work/$name.err" || { cat "$work/$name.err"; exit 1; }
   echo "$name: default fem.level = ${BASH_REMATCH[2]} is the coarsest certified level"
 done
+
+study=$src/reports/results/chen2021_c025/convergence_solutions.csv
+"$gearval" fem "$src/cases/chen2021_c025.toml" --convergence --from-solutions "$study" --out "$work/c025" \
+  > "$work/c025.log" 2> "$work/c025.err"
+grep -q "No level reached GCI <= 1 % at every sentinel" "$work/c025.log" || { cat "$work/c025.log"; exit 1; }
+grep -q "warning: fem.level = 2 is not certified by this study" "$work/c025.err" || { cat "$work/c025.err"; exit 1; }
+# ... while its four kinematic-zone sentinels alone certify level 1 (GCI <= 0.69 %)
+grep -v extended "$study" > "$work/c025_kinematic.csv"
+"$gearval" fem "$src/cases/chen2021_c025.toml" --convergence --from-solutions "$work/c025_kinematic.csv" \
+  --out "$work/c025k" > "$work/c025k.log" 2>&1
+grep -q "level 1: largest GCI over 4 of 6 sentinels = 0.691 %" "$work/c025k.log" || { cat "$work/c025k.log"; exit 1; }
+echo "chen2021_c025: recorded verdict holds (no level certified at the load-extended sentinels)"
 
 # A level below the certified one is flagged with the level to use; a finer one gets a note.
 study=$src/reports/results/chen2021/convergence_solutions.csv
