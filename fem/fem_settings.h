@@ -33,7 +33,7 @@ struct FemSettings {
   // flanks: a stiffness relative to the contact elements' own, so it scales with refinement.
   double penalty_factor = 10.0;
   int level = 2;          // mesh level of FE solves (overrides mesh.level): the coarsest the GCI
-                          // study certifies at <= 1 % (fem/README.md, "Mesh convergence")
+                          // study certifies at <= 1 % for chen2021 (fem/README.md, "Mesh convergence")
   int positions = 24;     // positions per mesh period (sweep default)
   std::vector<double> cycles = {0.0, 2.25e5};  // wear states a campaign solves (Table 2's)
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)

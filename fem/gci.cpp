@@ -68,13 +68,15 @@ double gci_against(double f, double extrapolated, double safety_factor) {
   return safety_factor * std::abs((f - extrapolated) / f);
 }
 
+bool level_certified(const std::vector<double>& gcis, std::size_t sentinels, double limit) {
+  return sentinels > 0 && gcis.size() == sentinels &&
+         std::all_of(gcis.begin(), gcis.end(), [&](double g) { return std::isfinite(g) && g <= limit; });
+}
+
 int coarsest_certified_level(const std::map<int, std::vector<double>>& gci_by_level, std::size_t sentinels,
                              double limit) {
-  for (const auto& [level, gcis] : gci_by_level) {  // std::map: ascending levels
-    if (gcis.size() != sentinels || sentinels == 0) continue;
-    if (std::all_of(gcis.begin(), gcis.end(), [&](double g) { return std::isfinite(g) && g <= limit; }))
-      return level;
-  }
+  for (const auto& [level, gcis] : gci_by_level)  // std::map: ascending levels
+    if (level_certified(gcis, sentinels, limit)) return level;
   return -1;
 }
 

@@ -31,6 +31,9 @@ GciResult grid_convergence(double f1, double f2, double f3, double r21, double r
 // Fs |f - f_ext| / |f|. For the fine grid of the triplet that gave f_ext it equals gci_fine.
 double gci_against(double f, double extrapolated, double safety_factor = 1.25);
 
+// Whether one level's GCIs certify it: one per sentinel (`sentinels` of them), each finite and <= limit.
+bool level_certified(const std::vector<double>& gcis, std::size_t sentinels, double limit);
+
 // The coarsest level whose GCI is <= limit at every one of `sentinels` positions (a level missing
 // a sentinel, or with a non-finite GCI there, does not count); -1 if there is none.
 int coarsest_certified_level(const std::map<int, std::vector<double>>& gci_by_level, std::size_t sentinels,

@@ -105,8 +105,8 @@ Plan plan_campaign(const CampaignOptions& o) {
       conv.cycles = 0;
       conv.label = fmt::format("{} fem convergence", c.name);
       conv.key = sha256_hex("convergence\n" + base);
-      // The study is the campaign's longest job (30 solves, ~32 core-minutes for chen2021): run
-      // on one core it is the critical path, so locally it solves up to -j of them at once, each
+      // The study is the campaign's longest job (30 solves; its first 20 took 22 min on one core):
+      // run serially it is the critical path, so locally it solves up to -j of them at once, each
       // counted against the memory budget. (Slurm gives every job one CPU.) -j does not change its
       // results, so it is not in the cache key.
       const int study_jobs = o.executor == "local" ? std::clamp(o.jobs, 1, 4) : 1;

@@ -279,7 +279,7 @@ std::vector<CaseKey> build_schema() {
     s.push_back(real("fem.penalty_factor", 10, "contact penalty K = factor E / h_flank", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
     s.push_back(integer("fem.level", 2, "mesh level of FE solves; 2 is the coarsest level the GCI study (fem.convergence_levels) "
-                        "certifies at <= 1 % for both Table 1 readings (fem/README.md, \"Mesh convergence\")", 0, 10,
+                        "certifies at <= 1 % for chen2021 (for c* = 0.25 none is: fem/README.md, \"Mesh convergence\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
     s.push_back(integer("fem.positions", 24, "FE positions per mesh period", 1, 10000,

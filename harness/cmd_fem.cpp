@@ -189,7 +189,7 @@ struct StudySolve {
   std::string checks;
 };
 
-// DTP middle, STP middle and both kinematic zone changes.
+// DTP middle, STP middle, both kinematic zone changes and the load-extended DTP beside each.
 std::vector<std::pair<std::string, double>> study_sentinels(const analytic::GearPair& pair) {
   const double P = pair.mesh_period(), td = pair.dtp_duration(), eps = fem::switch_offset_fraction * P;
   // The two load-extended positions are sweep positions on the STP side of both switches, where
@@ -340,10 +340,10 @@ void analyse_convergence(const Case& c, const std::vector<std::pair<std::string,
     std::cout << "No level reached GCI <= 1 % at every sentinel: refine further (--levels).\n";
   // The sweep level is a case setting, the study a measurement: say so when they disagree.
   const auto at = gci_by_level.find(c.fem.level);
-  const bool counted_all = at != gci_by_level.end() && at->second.size() == sentinels.size() &&
-                           std::all_of(at->second.begin(), at->second.end(), [](double g) { return std::isfinite(g); });
-  const bool sweep_certified =
-      counted_all && std::all_of(at->second.begin(), at->second.end(), [](double g) { return g <= 0.01; });
+  const std::vector<double> sweep_gci = at != gci_by_level.end() ? at->second : std::vector<double>{};
+  const bool counted_all = sweep_gci.size() == sentinels.size() &&
+                           std::all_of(sweep_gci.begin(), sweep_gci.end(), [](double g) { return std::isfinite(g); });
+  const bool sweep_certified = fem::level_certified(sweep_gci, sentinels.size(), 0.01);
   const std::string hint = chosen >= 0 ? fmt::format("set fem.level = {}", chosen) : "refine further (--levels)";
   if (!counted_all)
     std::cerr << fmt::format("gearval fem: warning: this study gives no GCI at every sentinel for fem.level = {}: "

@@ -8,18 +8,16 @@
 set -euo pipefail
 gearval=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-for name in chen2021; do
-  study=$src/reports/results/$name/convergence_solutions.csv
-  "$gearval" fem "$src/cases/$name.toml" --convergence --from-solutions "$study" --out "$work/$name" \
-    > "$work/$name.log" 2> "$work/$name.err"
-  line=$(grep "Coarsest level with GCI <= 1 % at every sentinel" "$work/$name.log") \
-    || { echo "$name: no level certified:"; cat "$work/$name.log"; exit 1; }
-  [[ $line =~ sentinel:\ ([0-9]+)\ \(fem.level\ =\ ([0-9]+)\) ]] || { echo "unparsed: $line"; exit 1; }
-  [[ ${BASH_REMATCH[1]} == "${BASH_REMATCH[2]}" ]] \
-    || { echo "$name: study certifies L${BASH_REMATCH[1]}, default fem.level = ${BASH_REMATCH[2]}"; exit 1; }
-  ! grep -q "warning\|note" "$work/$name.err" || { cat "$work/$name.err"; exit 1; }
-  echo "$name: default fem.level = ${BASH_REMATCH[2]} is the coarsest certified level"
-done
+study=$src/reports/results/chen2021/convergence_solutions.csv
+"$gearval" fem "$src/cases/chen2021.toml" --convergence --from-solutions "$study" --out "$work/chen2021" \
+  > "$work/chen2021.log" 2> "$work/chen2021.err"
+line=$(grep "Coarsest level with GCI <= 1 % at every sentinel" "$work/chen2021.log") \
+  || { echo "chen2021: no level certified:"; cat "$work/chen2021.log"; exit 1; }
+[[ $line =~ sentinel:\ ([0-9]+)\ \(fem.level\ =\ ([0-9]+)\) ]] || { echo "unparsed: $line"; exit 1; }
+[[ ${BASH_REMATCH[1]} == "${BASH_REMATCH[2]}" ]] \
+  || { echo "chen2021: study certifies L${BASH_REMATCH[1]}, default fem.level = ${BASH_REMATCH[2]}"; exit 1; }
+! grep -q "warning\|note" "$work/chen2021.err" || { cat "$work/chen2021.err"; exit 1; }
+echo "chen2021: default fem.level = ${BASH_REMATCH[2]} is the coarsest certified level"
 
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 "$gearval" fem "$src/cases/chen2021_c025.toml" --convergence --from-solutions "$study" --out "$work/c025" \

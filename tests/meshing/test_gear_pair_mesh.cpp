@@ -403,40 +403,33 @@ TEST_CASE("a tip edge round is tangent to the flank and to the tip circle", "[me
 }
 
 TEST_CASE("tip_edge_radius rounds the meshed tip corners and moves the involute end", "[mesh]") {
-  MeshRequest r = request(0.3);
-  r.settings.tip_edge_radius = 0.25e-3;
-  const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
-  const analytic::GearPair pair(table1());
-  const Point2 c = model.pinion_centre;
-  const double Ra = pair.pinion().tip_radius;
-  // Boundary nodes of the pinion's fine teeth reach the tip circle only on the tip land: no node
-  // sits on the sharp corner any more, so the largest radius over the drive flank surface of
-  // pair 0 is below R_a by the round (the flank ends at the round's tangent point).
-  double r_max = 0;
-  const Mesh& m = model.mesh;
-  for (const Face& f : m.surfaces.at("pinion_flank_0")) {
-    const Element& e = m.elements[f.element - 1];
-    const int nc = face_count(e.type);
-    for (int k : {f.face - 1, f.face % nc}) {
-      const Node& a = m.nodes[e.nodes[k] - 1];
-      r_max = std::max(r_max, std::hypot(a.x - c[0], a.y - c[1]));
+  // Largest radius over the corner nodes of pair 0's pinion drive-flank surface.
+  auto flank_top = [](double edge_radius) {
+    MeshRequest r = request(0.3);
+    r.settings.tip_edge_radius = edge_radius;
+    const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
+    const Mesh& m = model.mesh;
+    const Point2 c = model.pinion_centre;
+    double r_max = 0;
+    for (const Face& f : m.surfaces.at("pinion_flank_0")) {
+      const Element& e = m.elements[f.element - 1];
+      const int nc = face_count(e.type);
+      for (int k : {f.face - 1, f.face % nc}) {
+        const Node& a = m.nodes[e.nodes[k] - 1];
+        r_max = std::max(r_max, std::hypot(a.x - c[0], a.y - c[1]));
+      }
     }
-  }
+    return r_max;
+  };
+  const double Ra = analytic::GearPair(table1()).pinion().tip_radius;
+  // Boundary nodes of the pinion's fine teeth reach the tip circle only on the tip land: no node
+  // sits on the sharp corner any more, so the flank surface ends below R_a by the round (at the
+  // round's tangent point).
+  const double r_max = flank_top(0.25e-3);
   CHECK(r_max < Ra - 0.02e-3);
   CHECK(r_max > Ra - 0.25e-3);
   // The sharp reading keeps the flank up to the tip circle.
-  MeshRequest sharp = request(0.3);
-  const GearPairModel m0 = build_gear_pair_mesh(table1(), sharp, "test");
-  double r0 = 0;
-  for (const Face& f : m0.mesh.surfaces.at("pinion_flank_0")) {
-    const Element& e = m0.mesh.elements[f.element - 1];
-    const int nc = face_count(e.type);
-    for (int k : {f.face - 1, f.face % nc}) {
-      const Node& a = m0.mesh.nodes[e.nodes[k] - 1];
-      r0 = std::max(r0, std::hypot(a.x - m0.pinion_centre[0], a.y - m0.pinion_centre[1]));
-    }
-  }
-  CHECK(r0 == gearval::test::near(Ra, 1e-9));
+  CHECK(flank_top(0) == gearval::test::near(Ra, 1e-9));
 }
 
 TEST_CASE("refine_off_flank_contact refines the undercut pinion's involute start at theta = 0", "[mesh]") {
