@@ -260,18 +260,22 @@ GearOutline build_outline(const OutlineSpec& spec) {
     upper_tip_angle = std::atan2(p[1], p[0]);
   }
 
-  // Tip edge rounds: healthy (coast side, mirrored) and drive side (worn flank if worn).
+  // Tip edge rounds: healthy (coast side, mirrored) and drive side (worn flank if worn). Only the
+  // finely meshed teeth are rounded: the far teeth never touch, and their coarse elements cannot
+  // span a sub-millimetre round without slivers (scaled Jacobian 0.09 at level 0).
   const double rho = spec.tip_edge_radius;
   EdgeRound round_coast, round_drive;
-  double xi_coast_top = tip_roll, lower_tip_angle = tp.tip_angle();
+  struct TipEnds {  // where the flanks end and the tip land begins
+    double xi_coast_top, lower_tip_angle, xi_top, upper_tip_angle;
+  };
+  const TipEnds sharp{tip_roll, tp.tip_angle(), xi_top, upper_tip_angle};
+  TipEnds rounded = sharp;
   if (rho > 0) {
     round_coast = edge_round([&tp](double xi) { return tp.involute(xi); }, tip_roll, tp.involute_roll_min(),
                              g.tip_radius, rho, spec.name);
     round_drive = edge_round(drive_local, xi_top, tp.involute_roll_min(), g.tip_radius, rho, spec.name);
-    xi_coast_top = round_coast.roll;
-    lower_tip_angle = std::atan2(round_coast.tip_point[1], round_coast.tip_point[0]);
-    xi_top = round_drive.roll;
-    upper_tip_angle = std::atan2(round_drive.tip_point[1], round_drive.tip_point[0]);
+    rounded = {round_coast.roll, std::atan2(round_coast.tip_point[1], round_coast.tip_point[0]),
+               round_drive.roll, std::atan2(round_drive.tip_point[1], round_drive.tip_point[0])};
   }
   // Arc of an edge round in the global frame, traversed counter-clockwise along the outline.
   auto round_curve = [&](const EdgeRound& r, bool coast, int label, bool fine, double spacing, auto glob) {
@@ -308,6 +312,8 @@ GearOutline build_outline(const OutlineSpec& spec) {
     const double ang = present[k].angle;
     const int label = present[k].label;
     const bool fine = contains(spec.fine_labels, label);
+    const bool rounded_tip = rho > 0 && fine;
+    const auto [xi_coast_top, lower_tip_angle, xi_top, upper_tip_angle] = rounded_tip ? rounded : sharp;
     const double spacing = fine ? spec.spacing_fine : spec.spacing_coarse;
     const auto& half = fine ? half_fine : half_coarse;
     auto glob = [ang, C](const Point2& p) { return place(p, ang, C); };
@@ -344,10 +350,10 @@ GearOutline build_outline(const OutlineSpec& spec) {
     // too: fem/ may extend contact over them (tip-corner contact near the zone switches).
     const bool surfaced = contains(spec.surface_labels, label);
     const std::size_t tip_first = out.curves.size();
-    if (rho > 0) out.curves.push_back(round_curve(round_coast, true, label, fine, spacing, glob));
+    if (rounded_tip) out.curves.push_back(round_curve(round_coast, true, label, fine, spacing, glob));
     add_arcs(out.curves, CurveRole::tip, label, fine, C, g.tip_radius, ang - lower_tip_angle,
              ang + upper_tip_angle, spacing);
-    if (rho > 0) {
+    if (rounded_tip) {
       out.curves.push_back(round_curve(round_drive, false, label, fine, spacing, glob));
       if (surfaced)  // the corners that touch near the zone switches get the contact mesh size
         for (const Point2& q : {round_drive.tip_point, round_drive.flank_point}) out.refine_points.push_back(glob(q));

@@ -75,7 +75,7 @@ struct OutlineSpec {
   std::vector<int> surface_labels;     // teeth whose drive flank gets a contact surface
   std::vector<std::pair<int, double>> split_rolls;  // (label, roll): vertex on the drive flank
   double spacing_fine = 0.2e-3, spacing_coarse = 1e-3;  // spline sample spacing [m]
-  double tip_edge_radius = 0;  // [m] round on both tip corners of every tooth; 0 = sharp
+  double tip_edge_radius = 0;  // [m] round on both tip corners of every fine tooth; 0 = sharp
   // Teeth whose drive-flank ends (involute start, tip corner) become refinement centres: where
   // a pair's kinematic contact lies off the involutes (undercut), the load goes through them.
   std::vector<int> end_refine_labels;

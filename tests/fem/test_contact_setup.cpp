@@ -49,7 +49,8 @@ TEST_CASE("Contact extent: tooth joins drive-side fillet, involute and tip land;
         CHECK(m.elements.at(f.element - 1).body == body);
       }
       // The tip land lies on the tip circle, the root part inside the involute start.
-      const auto& g = std::string(gear) == "pinion" ? analytic::GearPair({}).pinion() : analytic::GearPair({}).wheel();
+      const analytic::GearPair pair({});  // g refers into it: a temporary would dangle
+      const auto& g = std::string(gear) == "pinion" ? pair.pinion() : pair.wheel();
       const auto& centre = body == 0 ? model.pinion_centre : model.wheel_centre;
       for (const auto& f : tip) {
         const auto& e = m.elements.at(f.element - 1);
