@@ -209,6 +209,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     pr.pair = p.pair;
     pr.slave = wheel_slave ? "wheel" : "pinion";
     pr.in_contact_theory = p.in_contact;
+    pr.on_flanks = p.on_flanks;
     pr.initial_gap = p.in_contact ? p.gap : std::numeric_limits<double>::quiet_NaN();
     // Healthy flanks must touch (gap 0); worn ones must show exactly the wear gap the mesher
     // built in (the pair with the smallest wear gap touches). Where the kinematic contact point
@@ -446,27 +447,32 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       r.pairs[it->second].force += p * trib[it->second][node] * c.gear.face_width;
     }
   }
-  bool off_path = false;  // a pair carries load outside its kinematic contact (tip corner)
   for (const auto& p : r.pairs)
-    if (p.force > loaded_fraction * F) {
-      ++r.loaded_pairs;
-      off_path = off_path || !p.in_contact_theory;
-    }
+    if (p.force > loaded_fraction * F) ++r.loaded_pairs;
+  const bool off_path = loaded_contact_off_involutes(r.pairs, F);
   // T / r_b1 along the line of action holds only while every contact lies on it. A loaded tip
   // corner beyond the kinematic path pushes along the other flank's normal there, which is off
-  // the line of action, so the reaction differs (measured up to 1.3 %); the torque-path check
-  // above stays exact and is the equilibrium check for those positions.
+  // the line of action, so the reaction differs (measured up to 1.3 %); so does a kinematic
+  // contact that falls on a tip edge round (the leaving pair just before theta_d: +0.61 % at
+  // level 2 for c* = 0.25). The torque-path check above stays exact and is the equilibrium
+  // check for those positions.
   if (std::abs(r.reaction_error) > reaction_tolerance) {
     const std::string what = fmt::format("wheel-bore reaction along the line of action {:+.3f} % off T/r_b1",
                                          100 * r.reaction_error);
     if (off_path)
-      r.warnings.push_back(what + " (a pair outside its kinematic contact carries load: not a check)");
+      r.warnings.push_back(what + " (a loaded contact lies off the involutes: not a check)");
     else
       r.check_failures.push_back(what);
   }
   r.zone_fe = r.loaded_pairs >= 2 ? "DTP" : "STP";  // spelled like analytic::zone_name
   if (r.loaded_pairs == 0) r.check_failures.push_back("no tooth pair carries contact force");
   return r;
+}
+
+bool loaded_contact_off_involutes(const std::vector<PairResult>& pairs, double F) {
+  for (const auto& p : pairs)
+    if (p.force > loaded_fraction * F && (!p.in_contact_theory || !p.on_flanks)) return true;
+  return false;
 }
 
 // Positions of one mesh period: a uniform grid of n - 4 points (it contains theta = 0, the

@@ -14,8 +14,9 @@
 // Sanity checks on every solve (failures are listed in PositionResult::check_failures):
 //   * wheel-bore reaction along the line of action, -RF . d = T / r_b1 within 0.5 % (its angle
 //     to d is reported: tip-corner contact near the switches turns it by a few mrad). Only a
-//     warning where a pair outside its kinematic contact carries load: that contact pushes off
-//     the line of action, and the torque-path check is the exact one there;
+//     warning where a loaded pair's contact is off the involutes (outside its kinematic contact,
+//     or inside it but on a tip edge round): that contact pushes off the line of action, and the
+//     torque-path check is the exact one there;
 //   * load steps consistent: 0 < theta_1((1-s)T) < theta_1(T) < theta_1((1+s)T), and the secant
 //     stiffness at (1-s)T within 10 % of k (catches steps ending on a wrong contact state);
 //   * torque path: the wheel-bore reactions' moment about the pinion centre is -T within 0.5 %
@@ -52,6 +53,8 @@ struct PositionRequest {
 struct PairResult {
   int pair = 0;             // GearPair pair index (0 entering, 1 leaving, -1 next to enter)
   bool in_contact_theory = false;
+  bool on_flanks = false;   // its kinematic contact lies on both modelled involutes (not on a tip
+                            // edge round or below an undercut involute start)
   double initial_gap = 0;   // measured by the mesher at X_j, > 0 gap [m] (NaN if not in contact)
   double force = 0;         // normal contact force at T from the slave-side pressures [N]
   std::string slave;        // "pinion" or "wheel": the slave side of this pair's contact
@@ -104,5 +107,9 @@ std::string contact_surface(meshing::Mesh& m, ContactExtent extent, const std::s
 // fem.slave = tip_side: is the pair's contact point (along the line of action; extrapolated for
 // pairs out of contact) nearer the wheel's tip than the pinion's?
 bool tip_nearer_wheel(const analytic::GearPair& pair, const analytic::PairContact& k);
+// Does a pair carrying more than 1 % of the nominal normal force F [N] touch off the involutes
+// (outside its kinematic contact, or on a tip edge round / below an undercut involute start)? Then
+// the reaction is not along the line of action, and that check is only a warning.
+bool loaded_contact_off_involutes(const std::vector<PairResult>& pairs, double F);
 
 }  // namespace gearval::fem

@@ -451,12 +451,15 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
                    cp.kinematics.roll_wheel <= involute_end_w + eps;
     cp.pinion_surface = fmt::format("pinion_flank_{}", j);
     cp.wheel_surface = fmt::format("wheel_flank_{}", j);
-    if (cp.in_contact && !cp.on_flanks)
+    if (cp.in_contact && !cp.on_flanks) {
+      // Below an involute start: the undercut; above an involute end: the tip edge round.
+      const bool above = cp.kinematics.roll_pinion > involute_end_p + eps || cp.kinematics.roll_wheel > involute_end_w + eps;
       model.warnings.push_back(fmt::format(
           "pair {}: kinematic contact at pinion roll {:.5f} / wheel roll {:.5f} lies off the "
-          "modelled involutes (pinion involute from {:.5f}, wheel from {:.5f}: undercut)", j,
-          cp.kinematics.roll_pinion, cp.kinematics.roll_wheel, tp_p->involute_roll_min(),
-          tp_w->involute_roll_min()));
+          "modelled involutes (pinion involute {:.5f}-{:.5f}, wheel {:.5f}-{:.5f}: {})", j,
+          cp.kinematics.roll_pinion, cp.kinematics.roll_wheel, tp_p->involute_roll_min(), involute_end_p,
+          tp_w->involute_roll_min(), involute_end_w, above ? "on a tip edge round" : "undercut"));
+    }
     model.pairs.push_back(cp);
   }
   // Worn flanks: turn the wheel back until the in-contact pair with the smallest gap touches

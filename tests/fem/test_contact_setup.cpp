@@ -92,3 +92,22 @@ TEST_CASE("tip_side slave: the gear whose tip is nearer the contact point", "[fe
   CHECK(flips == 1);
   CHECK(!last);  // ends at the pinion tip
 }
+
+TEST_CASE("the line-of-action reaction check applies only while every loaded contact is on the involutes",
+          "[fem][contact]") {
+  const double F = 1e4;
+  auto pair = [](bool in_theory, bool on_flanks, double force) {
+    PairResult p;
+    p.in_contact_theory = in_theory;
+    p.on_flanks = on_flanks;
+    p.force = force;
+    return p;
+  };
+  CHECK_FALSE(loaded_contact_off_involutes({pair(true, true, 6e3), pair(true, true, 4e3)}, F));
+  // Load-extended contact: a pair outside its kinematic contact (its tip corner) carries load.
+  CHECK(loaded_contact_off_involutes({pair(true, true, 8e3), pair(false, false, 2e3)}, F));
+  // The leaving pair's kinematic contact falls on the tip edge round.
+  CHECK(loaded_contact_off_involutes({pair(true, false, 3e3), pair(true, true, 7e3)}, F));
+  // Below 1 % of F a pair does not count as loaded.
+  CHECK_FALSE(loaded_contact_off_involutes({pair(true, true, 1e4), pair(false, false, 0.5 * 0.01 * F)}, F));
+}

@@ -461,3 +461,27 @@ TEST_CASE("refine_off_flank_contact refines the undercut pinion's involute start
   CHECK(h_on < 0.6 * h_off);
   CHECK(h_on <= 0.4e-3 * 0.35 * 1.5);  // level 0 contact size 0.14 mm, Gmsh within 50 %
 }
+
+TEST_CASE("a kinematic contact on the tip edge round is off the modelled involutes", "[mesh]") {
+  // Just before theta_d the leaving pair (1) touches within 0.02 mm (along the line of action)
+  // of the pinion's tip corner: a sharp tooth has its involute there, a 0.25 mm round does not.
+  const double theta = analytic::GearPair(table1()).dtp_duration() - 1e-3;
+  auto leaving = [&](double edge_radius) {
+    MeshRequest r = request(theta);
+    r.settings.tip_edge_radius = edge_radius;
+    const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
+    std::string warning;
+    for (const auto& w : model.warnings)
+      if (w.find("pair 1: kinematic contact") != std::string::npos) warning = w;
+    for (const auto& p : model.pairs)
+      if (p.pair == 1) return std::make_pair(p.in_contact && p.on_flanks, warning);
+    FAIL("no pair 1");
+    return std::make_pair(false, warning);
+  };
+  const auto [sharp_on, sharp_warning] = leaving(0);
+  CHECK(sharp_on);
+  CHECK(sharp_warning.empty());
+  const auto [round_on, round_warning] = leaving(0.25e-3);
+  CHECK_FALSE(round_on);
+  CHECK_THAT(round_warning, Catch::Contains("on a tip edge round"));
+}
