@@ -369,10 +369,10 @@ std::vector<CaseKey> build_schema() {
                      "refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic "
                         "contact lies off the involutes (undercut): the contact-point size has no vertex there",
                         [](Case& c, bool v) { c.mesh.refine_off_flank_contact = v; }));
-    s.push_back(real("mesh.tip_edge_radius_mm", 0.25,
-                     "round on both tip corners of every meshed tooth (an edge break); 0 = sharp, the "
-                     "analytical model's tooth, whose load-extended tip-corner contact is singular and has no "
-                     "converged FE stiffness (fem/README.md)", "m", 1e-3, 0, 2,
+    s.push_back(real("mesh.tip_edge_radius_mm", 0,
+                     "round on both tip corners of the finely meshed teeth (an edge break); 0 = sharp, the "
+                     "analytical model's tooth (its load-extended tip-corner contact is singular; 0.25 mm "
+                     "measured in fem/README.md, \"Tip edge round\")", "m", 1e-3, 0, 2,
                      [](Case& c, double v) { c.mesh.tip_edge_radius = v; }));
     s.back().min_exclusive = false;
     s.push_back(choice("mesh.geometry", "generated",

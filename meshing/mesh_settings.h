@@ -32,11 +32,12 @@ struct MeshSettings {
   // Element size at the kinematic contact points relative to the built-in 0.4 m/4.5 at level 0
   // (the Hertz half-width at the case load is ~0.2-0.3 mm, two or three level-2 elements).
   double contact_size_factor = 0.35;  // fem/README.md, "Contact refinement"
-  // Round on both tip corners of every tooth [m] (an edge break). 0 = sharp corners, the tooth the
-  // analytical model integrates; but a sharp corner bearing on a flank (load-extended contact past
-  // the kinematic path) is a singular contact with no mesh limit (fem/README.md, "Verdict on
-  // convergence"), and real gears are edge-broken. 0.25 mm is resolved by the level-2 contact size.
-  double tip_edge_radius = 0.25e-3;
+  // Round on both tip corners of the finely meshed teeth [m] (an edge break). 0 = sharp corners,
+  // the tooth the analytical model integrates. A sharp corner bearing on a flank (load-extended
+  // contact past the kinematic path) is a singular contact; a 0.25 mm round was measured as the
+  // default and rejected: it moved the load-extended positions by 6-12 % and lost chen2021's level-2
+  // certification (fem/README.md, "Tip edge round").
+  double tip_edge_radius = 0;
   // Refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic contact
   // lies off the involutes (the undercut c* = 0.5 pinion at the STP->DTP switch), where the
   // contact-point refinement has no vertex to sit on: without it that switch did not converge up
