@@ -35,7 +35,7 @@ struct MeshSettings {
   // Round on both tip corners of the finely meshed teeth [m] (an edge break). 0 = sharp corners,
   // the tooth the analytical model integrates. A sharp corner bearing on a flank (load-extended
   // contact past the kinematic path) is a singular contact; a 0.25 mm round was measured as the
-  // default and rejected: it moved the load-extended positions by 6-12 % and lost chen2021's level-2
+  // default and rejected: it moved k beside the zone switches by 2-12 % and lost chen2021's level-2
   // certification (fem/README.md, "Tip edge round").
   double tip_edge_radius = 0;
   // Refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic contact

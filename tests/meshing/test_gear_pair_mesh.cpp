@@ -463,8 +463,9 @@ TEST_CASE("refine_off_flank_contact refines the undercut pinion's involute start
 }
 
 TEST_CASE("a kinematic contact on the tip edge round is off the modelled involutes", "[mesh]") {
-  // Just before theta_d the leaving pair (1) touches within 0.02 mm (along the line of action)
-  // of the pinion's tip corner: a sharp tooth has its involute there, a 0.25 mm round does not.
+  // 1 mrad before theta_d the leaving pair (1) touches r_b1 * 1 mrad = 0.034 mm (along the line
+  // of action) below the pinion's tip corner: a sharp tooth has its involute there, a 0.25 mm round
+  // does not.
   const double theta = analytic::GearPair(table1()).dtp_duration() - 1e-3;
   auto leaving = [&](double edge_radius) {
     MeshRequest r = request(theta);
