@@ -369,6 +369,11 @@ std::vector<CaseKey> build_schema() {
                      "refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic "
                         "contact lies off the involutes (undercut): the contact-point size has no vertex there",
                         [](Case& c, bool v) { c.mesh.refine_off_flank_contact = v; }));
+    s.push_back(real("mesh.corner_size_factor", 0.125,
+                     "element size at the drive-side tip corners of the contact teeth (both gears), "
+                     "relative to the contact-point size; 0 = off (load-extended corner contact unresolved)",
+                     "", 1, 0, 1, [](Case& c, double v) { c.mesh.corner_size_factor = v; }));
+    s.back().min_exclusive = false;
     s.push_back(real("mesh.tip_edge_radius_mm", 0,
                      "round on both tip corners of the finely meshed teeth (an edge break); 0 = sharp, the "
                      "analytical model's tooth (its load-extended tip-corner contact is singular; 0.25 mm "

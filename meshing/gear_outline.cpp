@@ -356,7 +356,12 @@ GearOutline build_outline(const OutlineSpec& spec) {
     if (rounded_tip) {
       out.curves.push_back(round_curve(round_drive, false, label, fine, spacing, glob));
       if (surfaced)  // the corners that touch near the zone switches get the contact mesh size
-        for (const Point2& q : {round_drive.tip_point, round_drive.flank_point}) out.refine_points.push_back(glob(q));
+        for (const Point2& q : {round_drive.tip_point, round_drive.flank_point}) {
+          out.refine_points.push_back(glob(q));
+          out.corner_points.push_back(glob(q));
+        }
+    } else if (surfaced) {
+      out.corner_points.push_back(glob(drive_local(xi_top)));
     }
     if (surfaced)
       for (std::size_t i = tip_first; i < out.curves.size(); ++i)

@@ -36,6 +36,9 @@ struct GearOutline {
   std::vector<OutlineCurve> curves;  // closed chain, counter-clockwise, excluding the bore
   std::vector<OutlineCurve> bore;    // bore circle, split into arcs < pi
   std::vector<Point2> refine_points; // kinematic contact points on this gear's flanks
+  // Drive-side tip corners of the teeth with a contact surface (both ends of the round if the
+  // tip is rounded): where load-extended contact bears beside the zone switches.
+  std::vector<Point2> corner_points;
 };
 
 // Wear depth along the normal of one flank, tapered smoothly (C1) to zero outside the tabulated

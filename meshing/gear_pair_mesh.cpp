@@ -29,6 +29,7 @@ using analytic::ToothProfile;
 // level_ratio^-L times that of level 0: systematic refinement).
 constexpr double h_contact0 = 0.4 / 4.5, h_fine0 = 0.6 / 4.5, h_far0 = 3.0 / 4.5;
 constexpr double contact_dist_min = 0.25, contact_dist_max = 1.5, fine_dist_max = 2.0;
+constexpr double corner_dist = 0.25;  // tip-corner size grows to h_fine over this
 constexpr double wear_taper_length = 0.1e-3;  // [m] of flank below/above the wear table
 
 ElementType element_type_of(int gmsh_type) {
@@ -573,6 +574,8 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
   sf.contact_dist_min = contact_dist_min * params.module;
   sf.contact_dist_max = contact_dist_max * params.module;
   sf.fine_dist_max = fine_dist_max * params.module;
+  sf.h_corner = sf.h_contact * st.corner_size_factor;
+  sf.corner_dist = corner_dist * params.module;
   const MesherResult mr = mesh_outlines({&op, &ow}, sf, st.element, context, request.timeout_seconds);
   model.mesh_seconds = mr.seconds;
   for (const auto& w : mr.warnings) model.warnings.push_back(w);

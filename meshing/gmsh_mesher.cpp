@@ -64,7 +64,21 @@ std::vector<int> build_geometry(const GearOutline& o, std::vector<int>& refine_p
   return tags;
 }
 
-void write_gear(FILE* out, const GearOutline& o, const SizeField& s) {
+// h_corner + (h_fine - h_corner) r / corner_dist, r the distance to the nearest corner. A
+// formula, not a Distance field: the other gear's corners are not vertices of this model.
+std::string corner_size_formula(const std::vector<Point2>& corners, const SizeField& s) {
+  const double growth = (s.h_fine - s.h_corner) / s.corner_dist;
+  std::string f;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    // Parenthesised coordinates: mathex rejects "x - -0.01".
+    const std::string term = fmt::format("{:.17g} + {:.17g} * Sqrt((x - ({:.17g}))^2 + (y - ({:.17g}))^2)",
+                                         s.h_corner, growth, corners[i][0], corners[i][1]);
+    f = i == 0 ? term : fmt::format("Min({}, {})", f, term);
+  }
+  return f;
+}
+
+void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::vector<Point2>& corners) {
   std::vector<int> refine_tags;
   const std::vector<int> curve_tags = build_geometry(o, refine_tags);
   gmsh::model::geo::synchronize();
@@ -96,6 +110,11 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s) {
     gmsh::model::mesh::field::setNumber(t, "DistMin", s.contact_dist_min);
     gmsh::model::mesh::field::setNumber(t, "DistMax", s.contact_dist_max);
     fields.push_back(t);
+  }
+  if (s.h_corner > 0 && !corners.empty()) {
+    const int c = gmsh::model::mesh::field::add("MathEval");
+    gmsh::model::mesh::field::setString(c, "F", corner_size_formula(corners, s));
+    fields.push_back(c);
   }
   if (fields.empty()) {
     const int c = gmsh::model::mesh::field::add("MathEval");
@@ -187,10 +206,12 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s) {
     set("Mesh.RecombinationAlgorithm", 1);
     set("Mesh.ElementOrder", quadratic ? 2 : 1);
     set("Mesh.SecondOrderIncomplete", 1);  // 8-node quads (CPS8), not 9-node
+    std::vector<Point2> corners;
+    for (const GearOutline* o : outlines) corners.insert(corners.end(), o->corner_points.begin(), o->corner_points.end());
     for (std::size_t g = 0; g < outlines.size(); ++g) {
       gmsh::model::add(outlines[g]->name);
       std::fprintf(out, "GEAR %zu\n", g);
-      write_gear(out, *outlines[g], sizes);
+      write_gear(out, *outlines[g], sizes, corners);
       gmsh::model::remove();
     }
     gmsh::finalize();

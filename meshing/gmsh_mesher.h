@@ -17,6 +17,10 @@ struct SizeField {
   double h_far = 0;       // everywhere else
   double contact_dist_min = 0, contact_dist_max = 0;  // h_contact up to min, h_far beyond max
   double fine_dist_max = 0;                           // h_fine on the curve, h_far beyond
+  // At the tip corners of every outline (GearOutline::corner_points), in both gears: a corner
+  // bearing on the other gear's flank needs both sides refined. Size h_corner at the corner,
+  // growing linearly to h_fine at corner_dist. 0 = off.
+  double h_corner = 0, corner_dist = 0;
 };
 
 // Mesh of one gear as Gmsh returned it (Gmsh node tags, not yet compacted or oriented).

@@ -43,6 +43,13 @@ struct MeshSettings {
   // contact-point refinement has no vertex to sit on: without it that switch did not converge up
   // to level 4 (fem/README.md, "Verdict on convergence").
   bool refine_off_flank_contact = true;
+  // Element size at the drive-side tip corners of the teeth with contact surfaces (both gears
+  // refined around each corner), relative to the contact-point size; 0 = no corner refinement.
+  // Beside the zone switches a corner carries load on the other flank past the kinematic path
+  // (load-extended contact) over a patch of ~0.1 mm with a singular edge; at the fine-tooth size
+  // (0.3 mm at level 2) the study did not converge there for c* = 0.25 (fem/README.md, "Corner
+  // refinement").
+  double corner_size_factor = 0.125;
 };
 
 // Ratio between the element sizes of consecutive levels (>= 1.3 for Roache's GCI; sqrt 2

@@ -438,6 +438,9 @@ TEST_CASE("refine_off_flank_contact refines the undercut pinion's involute start
   auto edge_at_involute_start = [](bool refine) {
     MeshRequest r = request(0.0);
     r.settings.refine_off_flank_contact = refine;
+    // The wheel's tip corner bears on that spot, so the corner field (model 0.6.0) refines it
+    // as well (0.032 mm without this option, 0.030 mm with it); off here to see the option alone.
+    r.settings.corner_size_factor = 0;
     const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
     bool off = false;
     for (const auto& p : model.pairs)
@@ -485,4 +488,52 @@ TEST_CASE("a kinematic contact on the tip edge round is off the modelled involut
   const auto [round_on, round_warning] = leaving(0.25e-3);
   CHECK_FALSE(round_on);
   CHECK_THAT(round_warning, Catch::Contains("on a tip edge round"));
+}
+
+TEST_CASE("corner_size_factor refines both gears where a tip corner bears past the path", "[mesh]") {
+  // Just after the DTP -> STP switch (Table 1, level 0) the leaving pair's pinion tip corner has
+  // left the kinematic path but sits microns from the wheel flank: under load it bears there.
+  const Kinematics k(table1());
+  const double theta = k.theta_d + 0.01 * k.period;
+  REQUIRE_FALSE(k.in_contact(theta, 1));
+  struct Sizes {
+    double pinion, wheel, gap;
+  };
+  auto at_corner = [theta](double factor) {
+    MeshRequest r = request(theta);
+    r.settings.corner_size_factor = factor;
+    const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
+    const Mesh& m = model.mesh;
+    // Pinion corner: the flank-surface node farthest from the pinion centre; h there is the
+    // length of the flank edge that ends in it.
+    Point2 corner{};
+    double r_max = 0, h_pinion = 0;
+    for (const Face& f : m.surfaces.at("pinion_flank_1")) {
+      const Element& e = m.elements[f.element - 1];
+      const Node& a = m.nodes[e.nodes[f.face - 1] - 1];
+      const Node& b = m.nodes[e.nodes[f.face % face_count(e.type)] - 1];
+      for (const Node* n : {&a, &b}) {
+        const double rn = std::hypot(n->x - model.pinion_centre[0], n->y - model.pinion_centre[1]);
+        if (rn > r_max) r_max = rn, corner = {n->x, n->y}, h_pinion = std::hypot(b.x - a.x, b.y - a.y);
+      }
+    }
+    // Wheel: the flank edge nearest to that corner.
+    double best = 1e300, h_wheel = 0;
+    for (const Face& f : m.surfaces.at("wheel_flank_1")) {
+      const Element& e = m.elements[f.element - 1];
+      const Node& a = m.nodes[e.nodes[f.face - 1] - 1];
+      const Node& b = m.nodes[e.nodes[f.face % face_count(e.type)] - 1];
+      const double d = segment_distance(corner, a, b);
+      if (d < best) best = d, h_wheel = std::hypot(b.x - a.x, b.y - a.y);
+    }
+    return Sizes{h_pinion, h_wheel, best};
+  };
+  // Level 0, m = 4.5 mm: contact size 0.35 * 0.4 mm = 0.14 mm, corner size 0.125 of it = 17.5 um
+  // (the default); without the corner field the corner has the fine-tooth size, 0.6 mm.
+  const Sizes on = at_corner(0.125), off = at_corner(0);
+  CHECK(on.gap < 0.05e-3);  // the corner is that close to the wheel flank
+  CHECK(on.pinion <= 1.5 * 17.5e-6);
+  CHECK(on.wheel <= 1.5 * (17.5e-6 + (0.6e-3 - 17.5e-6) * on.gap / (0.25 * 4.5e-3)));
+  CHECK(off.pinion > 0.2e-3);
+  CHECK(off.wheel > 0.2e-3);
 }
