@@ -1,11 +1,12 @@
-#include <algorithm>
 #include "fem/gear_stiffness.h"
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <set>
 
 #include "analytic/gear_geometry.h"
@@ -492,6 +493,19 @@ std::vector<double> period_positions(const analytic::GearPair& pair, int n) {
   for (double x : {eps, td - eps, td + eps, P - eps}) t.push_back(x);
   std::sort(t.begin(), t.end());
   return t;
+}
+
+std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas) {
+  auto switch_distance = [&](double th) {
+    const double r = pair.reduce(th), P = pair.mesh_period(), td = pair.dtp_duration();
+    return std::min({r, P - r, std::abs(r - td)});
+  };
+  std::vector<std::size_t> order(thetas.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return switch_distance(thetas[a]) < switch_distance(thetas[b]);
+  });
+  return order;
 }
 
 }  // namespace gearval::fem

@@ -99,6 +99,10 @@ ContactFormulation contact_formulation(const Case& c);
 inline constexpr double switch_offset_fraction = 0.02;
 std::vector<double> period_positions(const analytic::GearPair& pair, int n);
 
+// Indices of `thetas` nearest a zone switch first (stable): solves beside a switch (tip-corner
+// contact, cut-backs) take up to 5x longer, and one started last leaves a core idle.
+std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas);
+
 // Contact set-up, exposed for tests. The surface one gear's side of pair `pair` uses: `flank`
 // (the involute) alone, or "<gear>_root_<pair>" + flank + "<gear>_tip_<pair>" joined into a new
 // mesh surface "<gear>_contact_<pair>" (InputError if a part is missing). Returns its name.

@@ -118,15 +118,10 @@ Plan plan_campaign(const CampaignOptions& o) {
     }
     const int level = o.level ? *o.level : c.fem.level;
     const int n = o.positions ? *o.positions : c.fem.positions;
-    // Longest jobs first: solves next to a zone switch (tip-corner contact, cutbacks, retries)
-    // take up to 5x longer (measured), and one of them started last leaves a core idle.
-    std::vector<double> thetas = o.theta ? *o.theta : fem::period_positions(pair, n);
-    auto switch_distance = [&](double th) {
-      const double r = pair.reduce(th), T = pair.mesh_period(), td = pair.dtp_duration();
-      return std::min({r, T - r, std::abs(r - td)});
-    };
-    std::stable_sort(thetas.begin(), thetas.end(),
-                     [&](double a, double b) { return switch_distance(a) < switch_distance(b); });
+    // Longest jobs first (fem::hardest_first).
+    const std::vector<double> grid = o.theta ? *o.theta : fem::period_positions(pair, n);
+    std::vector<double> thetas;
+    for (std::size_t i : fem::hardest_first(pair, grid)) thetas.push_back(grid[i]);
     for (double cycles : o.cycles ? *o.cycles : c.fem.cycles) {
       for (double theta : thetas) {
         Job j;

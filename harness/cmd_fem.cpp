@@ -22,6 +22,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <numeric>
 #include <sstream>
 #include <thread>
 
@@ -70,12 +71,20 @@ struct Outcome {
   fem::PositionResult result;
 };
 
-std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, const fs::path& work, int jobs) {
+// Solves the tasks `jobs` at a time, starting them in `order` (default: as given); the outcomes
+// keep the task order.
+std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, const fs::path& work, int jobs,
+                               std::vector<std::size_t> order = {}) {
+  if (order.empty()) {
+    order.resize(tasks.size());
+    std::iota(order.begin(), order.end(), std::size_t{0});
+  }
   std::vector<Outcome> out(tasks.size());
   std::atomic<std::size_t> next{0};
   std::mutex io;
   auto worker = [&] {
-    for (std::size_t i = next++; i < tasks.size(); i = next++) {
+    for (std::size_t n = next++; n < order.size(); n = next++) {
+      const std::size_t i = order[n];
       const Task& t = tasks[i];
       Outcome& o = out[i];
       o.task = t;
@@ -454,7 +463,9 @@ void run_fem(const FemOptions& o) {
       t.wear = cycles[k] > 0 ? &states[k] : nullptr;
       tasks.push_back(t);
     }
-  const auto res = run_tasks(c, tasks, out / "work", o.jobs);
+  std::vector<double> task_thetas;
+  for (const Task& t : tasks) task_thetas.push_back(t.theta);
+  const auto res = run_tasks(c, tasks, out / "work", o.jobs, fem::hardest_first(pair, task_thetas));
   write_file_atomic(out / "tvms_fem.csv", tvms_csv(res));
   write_file_atomic(out / "tvms_fem_timing.csv", timing_csv(res));
   const int rc = verdict(res);

@@ -111,3 +111,13 @@ TEST_CASE("the line-of-action reaction check applies only while every loaded con
   // Below 1 % of F a pair does not count as loaded.
   CHECK_FALSE(loaded_contact_off_involutes({pair(true, true, 1e4), pair(false, false, 0.5 * 0.01 * F)}, F));
 }
+
+TEST_CASE("a sweep starts the positions beside the zone switches first", "[fem]") {
+  const analytic::GearPair pair(analytic::GearPairParameters{});
+  const double P = pair.mesh_period(), td = pair.dtp_duration();
+  // Mid-DTP, on the STP->DTP switch, mid-STP, next period's theta_d + 0.01 (reduces to 0.01
+  // from the switch), 0.03 before the period's end.
+  const std::vector<double> thetas = {0.5 * td, 0.0, 0.5 * (td + P), P + td + 0.01, P - 0.03};
+  const std::vector<std::size_t> order = hardest_first(pair, thetas);
+  CHECK(order == std::vector<std::size_t>{1, 3, 4, 2, 0});  // distances 0, 0.01, 0.03, 0.088, 0.108
+}
