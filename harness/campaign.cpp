@@ -324,8 +324,21 @@ void assemble_case(const JobCache& cache, const Plan& plan, const std::vector<Jo
     const Job& j = plan.jobs[i];
     if (j.case_name != name) continue;
     if (outcomes[i].status == JobStatus::failed) {
-      failed.push_back({{"label", j.label}, {"kind", j.kind}, {"cycles", j.cycles}, {"args", j.args},
-                        {"reason", outcomes[i].reason}, {"log", outcomes[i].log.string()}});
+      json record = {{"label", j.label}, {"kind", j.kind}, {"cycles", j.cycles}, {"args", j.args},
+                     {"reason", outcomes[i].reason}, {"log", outcomes[i].log.string()}};
+      if (j.kind == "convergence") {
+        // A study with failed solves still writes the solves that converged and their analysis
+        // (gearval fem --convergence exits 3 after writing): keep them beside the failure record.
+        std::vector<std::string> partial;
+        const fs::path kept = cache.failed_files(j);
+        if (fs::is_directory(kept))
+          for (const auto& e : fs::directory_iterator(kept))
+            if (e.path().extension() == ".csv") partial.push_back(e.path().filename().string());
+        std::sort(partial.begin(), partial.end());
+        for (const auto& f : partial) write_file_atomic(out / f, read_file(kept / f));
+        record["partial_outputs"] = partial;
+      }
+      failed.push_back(record);
       continue;
     }
     const fs::path entry = cache.entry(j);
@@ -404,8 +417,14 @@ int post_process(const fs::path& case_file, const fs::path& tolerances, const fs
 // One line on the FE mesh of a case: the sweep level and what its GCI study certifies
 // (DIR/convergence_levels.csv), so an unconverged reference is visible in the summary.
 std::string mesh_verdict(const std::string& name, const fs::path& dir, int sweep_level) {
+  bool study_failed = false;
+  if (fs::exists(dir / "failed_jobs.json"))
+    for (const auto& f : json::parse(read_file(dir / "failed_jobs.json"), nullptr, false))
+      if (f.is_object() && f.value("kind", "") == "convergence") study_failed = true;
   const fs::path file = dir / "convergence_levels.csv";
-  if (!fs::exists(file)) return fmt::format("{}: FE sweeps at L{}; no convergence study", name, sweep_level);
+  if (!fs::exists(file))
+    return fmt::format("{}: FE sweeps at L{}; {}", name, sweep_level,
+                       study_failed ? "the convergence study failed (see failed_jobs.json)" : "no convergence study");
   const CsvData d = parse_csv(read_file(file), file.string());
   std::map<int, std::vector<double>> gci;
   std::set<std::string> sentinels;
@@ -421,9 +440,10 @@ std::string mesh_verdict(const std::string& name, const fs::path& dir, int sweep
   }
   const int certified = fem::coarsest_certified_level(gci, sentinels.size(), 0.01);
   return fmt::format("{}: FE sweeps at L{} (largest GCI there {}); coarsest level with GCI <= 1 % at every "
-                     "sentinel: {}", name, sweep_level,
+                     "sentinel: {}{}", name, sweep_level,
                      worst >= 0 ? fmt::format("{:.2f} % at {}", 100 * worst, worst_at) : std::string("n/a"),
-                     certified >= 0 ? fmt::format("L{}", certified) : std::string("none"));
+                     certified >= 0 ? fmt::format("L{}", certified) : std::string("none"),
+                     study_failed ? " (study incomplete: solves failed, see failed_jobs.json)" : "");
 }
 
 }  // namespace

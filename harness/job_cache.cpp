@@ -47,6 +47,8 @@ bool JobCache::valid(const Job& job, std::string* why) const {
   return false;
 }
 
+fs::path JobCache::failed_files(const Job& job) const { return root_ / "failed" / job.key; }
+
 std::optional<JobOutcome> JobCache::failure(const Job& job) const {
   const fs::path f = root_ / "cache" / (job.key + ".failed.json");
   if (!fs::exists(f)) return std::nullopt;
@@ -100,7 +102,7 @@ JobOutcome JobCache::execute(const Job& job, const fs::path& gearval) const {
     // Keep the failed job's files for inspection under DIR/failed/<key>/ and point the reason at
     // them (tools report paths inside the work directory, which is gone after this).
     const fs::path log = root_ / "logs" / (job.key + ".log");
-    const fs::path kept = root_ / "failed" / job.key;
+    const fs::path kept = failed_files(job);
     std::error_code ec;
     fs::copy_file(work / "job.log", log, fs::copy_options::overwrite_existing, ec);
     fs::remove_all(kept, ec);

@@ -5,6 +5,7 @@
 //   DIR/work/<key>.<pid>/       a job in progress; renamed into cache/ when complete, so a kill -9
 //                               at any moment leaves either a whole entry or none
 //   DIR/logs/<key>.log          stdout+stderr of a failed job
+//   DIR/failed/<key>/           the files a failed job left (its last failure only)
 #pragma once
 #include <filesystem>
 #include <optional>
@@ -47,6 +48,7 @@ class JobCache {
   // removed (and `why` says what was wrong) so that the job runs again.
   bool valid(const Job& job, std::string* why = nullptr) const;
   std::optional<JobOutcome> failure(const Job& job) const;  // recorded failure, if any
+  std::filesystem::path failed_files(const Job& job) const;  // DIR/failed/<key>
 
   // Runs the job (gearval subprocess) unless cached; records success or failure atomically.
   JobOutcome execute(const Job& job, const std::filesystem::path& gearval) const;

@@ -79,4 +79,32 @@ grep -q 'FAIL .*campaign job(s) feeding this check failed' "$work/c/chen2021/log
 GEARVAL_CCX="$work/fake_ccx" campaign "$case" --out "$work/c" "${small[@]}" --retry-failed > "$work/c2.log" 2>&1
 [ "$(grep -c '^campaign: done' "$work/c2.log")" -eq 1 ] || { echo "FAIL: --retry-failed should rerun exactly one job"; exit 1; }
 cmp "$work/a/chen2021/tvms_fem.csv" "$work/c/chen2021/tvms_fem.csv"
+echo "== a convergence study whose solves fail keeps what it wrote"
+cat > "$work/crash_ccx" <<FAKE
+#!/bin/sh
+if [ "\$1" = "-v" ]; then exec "$real_ccx" -v; fi
+echo "fake ccx: crashing"; kill -SEGV \$\$
+FAKE
+chmod +x "$work/crash_ccx"
+set +e
+# Levels 0-2 only: the meshes of levels 3 and 4 would take minutes before ccx is even called.
+{ cat "$case"; printf '\n[fem]\nconvergence_levels = [0, 1, 2]\n'; } > "$work/study.toml"
+GEARVAL_CCX="$work/crash_ccx" "$gearval" campaign "$work/study.toml" --out "$work/d" --theta 0.1 --level 0 --cycles 0 \
+  -j 2 > "$work/d.log" 2>&1
+rc=$?
+set -e
+[ "$rc" -eq 3 ] || { echo "FAIL: expected exit code 3, got $rc"; tail -n 5 "$work/d.log"; exit 1; }
+/usr/bin/python3 - "$work/d/chen2021" <<'PY'
+import json, os, sys
+d = sys.argv[1]
+study = [f for f in json.load(open(os.path.join(d, "failed_jobs.json"))) if f["kind"] == "convergence"]
+assert len(study) == 1, study
+kept = study[0]["partial_outputs"]
+assert "convergence_solutions.csv" in kept, kept
+for f in kept:
+    assert os.path.isfile(os.path.join(d, f)), f
+print("failed study kept:", ", ".join(kept))
+PY
+grep -q "^chen2021: FE sweeps at L0.*study" "$work/d.log" && grep -Eq "study (incomplete|failed)" "$work/d.log" ||
+  { echo "FAIL: the summary does not say the study failed"; tail -n 5 "$work/d.log"; exit 1; }
 echo "campaign resume and fault tolerance: OK"
