@@ -518,8 +518,8 @@ def main():
 
 
 def no_nan(x):
-    """NaN -> null, so report.json is strict JSON."""
-    if isinstance(x, float) and math.isnan(x):
+    """NaN and inf (a study level without a GCI at every sentinel) -> null: report.json is strict JSON."""
+    if isinstance(x, float) and not math.isfinite(x):
         return None
     if isinstance(x, dict):
         return {k: no_nan(v) for k, v in x.items()}

@@ -131,6 +131,16 @@ class Report(unittest.TestCase):
         md = open(os.path.join(d, "report.md")).read()
         self.assertIn("| stp_middle | 2.4000 (1.20 %) | 2.3950 (0.60 %) | 2/1/0, p = 2.00 |", md)
         self.assertIn("Coarsest level with GCI ≤ 1 % at every sentinel: **L2**", md)
+        # A study with a failed solve (a sentinel missing at one level) still reports: that level
+        # has no GCI at every sentinel (null, not inf: report.json stays strict JSON).
+        rows = open(os.path.join(d, "convergence_levels.csv")).read().splitlines(keepends=True)
+        with open(os.path.join(d, "convergence_levels.csv"), "w") as f:
+            f.writelines(r for r in rows if not r.startswith("switch_stp_to_dtp,0,DTP,2,"))
+        subprocess.run([GEARVAL, "report", d], check=True, stdout=subprocess.DEVNULL)
+        m = json.load(open(os.path.join(d, "report.json")))
+        self.assertIsNone(m["convergence"]["worst_gci"]["2"])
+        self.assertIsNone(m["convergence"]["certified_level"])
+        self.assertIn("| switch_stp_to_dtp | 2.4000 (0.30 %) | — |", open(os.path.join(d, "report.md")).read())
 
     def test_rerun_is_byte_identical(self):
         d2 = prepared()
