@@ -44,6 +44,10 @@ struct FemSettings {
   // iterations repeat the same correction): fem/README.md, "Solver tolerance".
   double residual_ratio = 0.05;
   double first_increment = 0.5;  // first load increment, fraction of step 1 (fem/README.md)
+  // ... at the load-extended positions (theory STP within extended_window * P of a switch): there
+  // a tip corner starts bearing during step 1 and ccx loses 12-22 iterations per failed attempt
+  // while the contact set flips; a small start avoids them (fem/README.md, "Period benchmark").
+  double first_increment_extended = 0.05;
   // Convergence study (gearval fem --convergence, campaigns): its levels and how a level's GCI is
   // attributed. finest_triplet needs two levels above fem.level to certify fem.level.
   std::vector<int> convergence_levels = {0, 1, 2, 3, 4};

@@ -292,7 +292,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   spec.fixed_sets = {"wheel_bore"};
   spec.hub = {"pinion_bore", model.pinion_centre[0], model.pinion_centre[1], 2, false};
   spec.load_steps = {(1 - s) * T, T, (1 + s) * T};
-  spec.initial_increment = c.fem.first_increment;
+  spec.initial_increment = first_increment(c, pair, rq.theta);
   spec.residual_ratio = c.fem.residual_ratio;
   spec.reaction_sets = {"wheel_bore"};
   spec.contact_output = true;
@@ -493,6 +493,15 @@ std::vector<double> period_positions(const analytic::GearPair& pair, int n) {
   for (double x : {eps, td - eps, td + eps, P - eps}) t.push_back(x);
   std::sort(t.begin(), t.end());
   return t;
+}
+
+bool load_extended_candidate(const analytic::GearPair& pair, double theta) {
+  const double r = pair.reduce(theta), P = pair.mesh_period(), td = pair.dtp_duration();
+  return r > td && std::min(r - td, P - r) < extended_window * P;
+}
+
+double first_increment(const Case& c, const analytic::GearPair& pair, double theta) {
+  return load_extended_candidate(pair, theta) ? c.fem.first_increment_extended : c.fem.first_increment;
 }
 
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas) {

@@ -99,6 +99,14 @@ ContactFormulation contact_formulation(const Case& c);
 inline constexpr double switch_offset_fraction = 0.02;
 std::vector<double> period_positions(const analytic::GearPair& pair, int n);
 
+// Theory STP within this fraction of the mesh period of a zone switch: where the FE's loaded DTP
+// extends past the kinematic one (measured 0.06-0.09 P for the Table 1 pair).
+inline constexpr double extended_window = 0.09;
+bool load_extended_candidate(const analytic::GearPair& pair, double theta);
+// First load increment of a solve at theta: fem.first_increment_extended at a load-extended
+// candidate, fem.first_increment elsewhere.
+double first_increment(const Case& c, const analytic::GearPair& pair, double theta);
+
 // Indices of `thetas` nearest a zone switch first (stable): solves beside a switch (tip-corner
 // contact, cut-backs) take up to 5x longer, and one started last leaves a core idle.
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas);

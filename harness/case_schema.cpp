@@ -294,6 +294,10 @@ std::vector<CaseKey> build_schema() {
                      [](Case& c, double v) { c.fem.residual_ratio = v; }));
     s.push_back(real("fem.first_increment", 0.5, "first load increment, fraction of step 1", "", 1, 0, 1,
                      [](Case& c, double v) { c.fem.first_increment = v; }));
+    s.push_back(real("fem.first_increment_extended", 0.05,
+                     "first load increment at the load-extended positions (theory STP within 0.09 of a "
+                     "mesh period of a zone switch), where a tip corner starts bearing during step 1", "",
+                     1, 0, 1, [](Case& c, double v) { c.fem.first_increment_extended = v; }));
     s.push_back(real("fem.tangent_step", 0.1, "tangent stiffness from extra steps at (1 -/+ step) T", "", 1, 0,
                      0.5, [](Case& c, double v) { c.fem.tangent_step = v; }));
     CaseKey states;  // campaigns solve the FE reference at these wear states (Table 2's by default)

@@ -9,6 +9,7 @@
 #include "analytic/gear_geometry.h"
 #include "fem/ccx_deck.h"
 #include "fem/gear_stiffness.h"
+#include "harness/case_file.h"
 #include "meshing/gear_pair_mesh.h"
 #include "util/error.h"
 
@@ -120,4 +121,19 @@ TEST_CASE("a sweep starts the positions beside the zone switches first", "[fem]"
   const std::vector<double> thetas = {0.5 * td, 0.0, 0.5 * (td + P), P + td + 0.01, P - 0.03};
   const std::vector<std::size_t> order = hardest_first(pair, thetas);
   CHECK(order == std::vector<std::size_t>{1, 3, 4, 2, 0});  // distances 0, 0.01, 0.03, 0.088, 0.108
+}
+
+TEST_CASE("a small first load increment only at the load-extended positions", "[fem]") {
+  Case c;
+  c.fem.first_increment = 0.5;
+  c.fem.first_increment_extended = 0.05;
+  const analytic::GearPair pair(c.gear);
+  const double P = pair.mesh_period(), td = pair.dtp_duration();
+  // The four positions of a 24-point period that the FE finds loaded as DTP while the kinematics
+  // says STP (fem/README.md): theta_d + 0.02 P, theta_d + 0.05 P, P - 0.05 P, P - 0.02 P.
+  for (double th : {td + 0.02 * P, td + 0.05 * P, P - 0.05 * P, P - 0.02 * P, 2 * P - 0.02 * P})
+    CHECK(first_increment(c, pair, th) == 0.05);
+  // Inside the DTP (even right at the switches), mid-STP, and just beyond the window.
+  for (double th : {0.0, 0.02 * P, td - 0.02 * P, td, 0.5 * (td + P), td + 0.1 * P, P - 0.1 * P})
+    CHECK(first_increment(c, pair, th) == 0.5);
 }
