@@ -495,9 +495,16 @@ std::vector<double> period_positions(const analytic::GearPair& pair, int n) {
   return t;
 }
 
-bool load_extended_candidate(const analytic::GearPair& pair, double theta) {
+namespace {
+// Distance of theta (reduced into one period) to the nearest zone switch (0, theta_d or P) [rad].
+double switch_distance(const analytic::GearPair& pair, double theta) {
   const double r = pair.reduce(theta), P = pair.mesh_period(), td = pair.dtp_duration();
-  return r > td && std::min(r - td, P - r) < extended_window * P;
+  return std::min({r, P - r, std::abs(r - td)});
+}
+}  // namespace
+
+bool load_extended_candidate(const analytic::GearPair& pair, double theta) {
+  return pair.reduce(theta) > pair.dtp_duration() && switch_distance(pair, theta) < extended_window * pair.mesh_period();
 }
 
 double first_increment(const Case& c, const analytic::GearPair& pair, double theta) {
@@ -505,14 +512,10 @@ double first_increment(const Case& c, const analytic::GearPair& pair, double the
 }
 
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas) {
-  auto switch_distance = [&](double th) {
-    const double r = pair.reduce(th), P = pair.mesh_period(), td = pair.dtp_duration();
-    return std::min({r, P - r, std::abs(r - td)});
-  };
   std::vector<std::size_t> order(thetas.size());
   std::iota(order.begin(), order.end(), std::size_t{0});
   std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return switch_distance(thetas[a]) < switch_distance(thetas[b]);
+    return switch_distance(pair, thetas[a]) < switch_distance(pair, thetas[b]);
   });
   return order;
 }
