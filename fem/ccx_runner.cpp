@@ -82,16 +82,23 @@ CcxRun run_ccx(const CcxJob& job_in, const std::string& executable) {
 
   // Everything the child needs is prepared before fork(): only async-signal-safe calls after it.
   std::vector<std::string> env_store;
+  bool user_malloc = false;
   for (char** e = environ; *e; ++e) {
     const std::string kv = *e;
     const auto key = kv.substr(0, kv.find('='));
     if (key == "OMP_NUM_THREADS" || key.rfind("CCX_NPROC_", 0) == 0) continue;
+    user_malloc = user_malloc || key.rfind("MALLOC_", 0) == 0;
     env_store.push_back(kv);
   }
   const std::string n = std::to_string(std::max(1, job.threads));
   for (const char* k : {"OMP_NUM_THREADS", "CCX_NPROC_EQUATION_SOLVER", "CCX_NPROC_STIFFNESS",
                         "CCX_NPROC_RESULTS"})
     env_store.push_back(std::string(k) + "=" + n);
+  if (job.keep_heap && !user_malloc) {
+    // Thresholds above any array ccx allocates: every block comes from (and goes back to) the heap.
+    env_store.push_back("MALLOC_MMAP_THRESHOLD_=4294967296");
+    env_store.push_back("MALLOC_TRIM_THRESHOLD_=4294967296");
+  }
   std::vector<char*> envp;
   for (auto& s : env_store) envp.push_back(s.data());
   envp.push_back(nullptr);

@@ -27,6 +27,11 @@ struct CcxJob {
   std::string deck;               // written as dir/job.inp
   int threads = 1;                // OMP_NUM_THREADS and CCX_NPROC_* for this job
   double timeout_s = 900;         // wall-clock limit [s]; the job's process group is killed after it
+  // Tell glibc to keep freed memory in ccx's heap (MALLOC_MMAP_THRESHOLD_, MALLOC_TRIM_THRESHOLD_)
+  // instead of unmapping its large arrays and faulting them in again every Newton iteration;
+  // MALLOC_* variables already in the environment win. Same results, less time, more memory
+  // (fem/README.md, "Solve time").
+  bool keep_heap = true;
   std::vector<ExpectedBlock> expected;
 };
 

@@ -32,12 +32,14 @@ struct FemSettings {
   // Penalty K = penalty_factor * E / h [Pa/m], h the mean element-edge length on the drive
   // flanks: a stiffness relative to the contact elements' own, so it scales with refinement.
   double penalty_factor = 10.0;
-  int level = 2;          // mesh level of FE solves (overrides mesh.level): the coarsest the GCI
-                          // study certifies at <= 1 % for chen2021 (fem/README.md, "Mesh convergence")
+  int level = 1;          // mesh level of FE solves (overrides mesh.level): the coarsest the GCI
+                          // study certifies at <= 1 % for c* = 0.25; none is for chen2021
+                          // (fem/README.md, "Mesh convergence")
   int positions = 24;     // positions per mesh period (sweep default)
   std::vector<double> cycles = {0.0, 2.25e5};  // wear states a campaign solves (Table 2's)
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)
   double timeout = 900;   // wall-clock limit per ccx solve [s]
+  bool ccx_keep_heap = true;  // CcxJob::keep_heap: faster solves, higher peak memory
   double tangent_step = 0.1;  // tangent stiffness from extra steps at (1 -/+ this) T
   // ccx's Newton stopping ratio R_n^alpha (largest residual / average nodal force). ccx's 0.005
   // stalls at a residual floor of ~1e-5 of the contact force in a few contact states (the

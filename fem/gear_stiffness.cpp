@@ -306,6 +306,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   job.deck = deck.text;
   job.threads = c.fem.threads;
   job.timeout_s = c.fem.timeout;
+  job.keep_heap = c.fem.ccx_keep_heap;
   const bool s2s = spec.contact == ContactFormulation::surface_to_surface;
   const int bore_nodes = static_cast<int>(mesh.node_sets.at("wheel_bore").size());
   for (double t : {1.0, 2.0, 3.0}) {

@@ -278,8 +278,9 @@ std::vector<CaseKey> build_schema() {
                        }));
     s.push_back(real("fem.penalty_factor", 10, "contact penalty K = factor E / h_flank", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
-    s.push_back(integer("fem.level", 2, "mesh level of FE solves; 2 is the coarsest level the GCI study (fem.convergence_levels) "
-                        "certifies at <= 1 % for chen2021 (for c* = 0.25 none is: fem/README.md, \"Mesh convergence\")", 0, 10,
+    s.push_back(integer("fem.level", 1, "mesh level of FE solves; 1 is the coarsest level the GCI study (fem.convergence_levels) "
+                        "certifies at <= 1 % for c* = 0.25; for chen2021 no level up to 4 is, one load-extended "
+                        "sentinel converging slowly (fem/README.md, \"Mesh convergence\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
     s.push_back(integer("fem.positions", 24, "FE positions per mesh period", 1, 10000,
@@ -288,6 +289,11 @@ std::vector<CaseKey> build_schema() {
                         [](Case& c, long long v) { c.fem.threads = static_cast<int>(v); }));
     s.push_back(real("fem.timeout_s", 900, "wall-clock limit per ccx solve", "s", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.timeout = v; }));
+    s.push_back(flag("fem.ccx_keep_heap", true,
+                     "run ccx with glibc keeping freed memory in its heap (MALLOC_MMAP_THRESHOLD_ and "
+                     "MALLOC_TRIM_THRESHOLD_; MALLOC_* set in the environment win): same results, "
+                     "less solve time, higher peak memory (fem/README.md, \"Solve time\")",
+                     [](Case& c, bool v) { c.fem.ccx_keep_heap = v; }));
     s.push_back(real("fem.residual_ratio", 0.05,
                      "ccx Newton stopping ratio R_n (largest residual / average force); ccx's own "
                      "default is 0.005", "", 1, 0, 1,
@@ -373,6 +379,10 @@ std::vector<CaseKey> build_schema() {
                      "refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic "
                         "contact lies off the involutes (undercut): the contact-point size has no vertex there",
                         [](Case& c, bool v) { c.mesh.refine_off_flank_contact = v; }));
+    s.push_back(flag("mesh.off_flank_corner_refinement", false,
+                     "with mesh.refine_off_flank_contact: give the involute start of those teeth the "
+                     "tip-corner size (mesh.corner_size_factor) too, for the undercut lip (a convex edge)",
+                     [](Case& c, bool v) { c.mesh.off_flank_corner_refinement = v; }));
     s.push_back(real("mesh.corner_size_factor", 0.125,
                      "element size at the drive-side tip corners of the contact teeth (both gears), "
                      "relative to the contact-point size; 0 = off (load-extended corner contact unresolved)",

@@ -391,8 +391,10 @@ GearOutline build_outline(const OutlineSpec& spec) {
         }
         out.curves.push_back(std::move(c));
       }
-      if (contains(spec.end_refine_labels, label))
+      if (contains(spec.end_refine_labels, label)) {
         for (double xi : {xi_top, tp.involute_roll_min()}) out.refine_points.push_back(glob(drive_local(xi)));
+        if (spec.end_corner_refine) out.corner_points.push_back(glob(drive_local(tp.involute_roll_min())));
+      }
     }
     // Upper fillet / straight root.
     for (const auto& seg : half) {

@@ -82,6 +82,8 @@ struct OutlineSpec {
   // Teeth whose drive-flank ends (involute start, tip corner) become refinement centres: where
   // a pair's kinematic contact lies off the involutes (undercut), the load goes through them.
   std::vector<int> end_refine_labels;
+  // Those teeth's involute starts also become corner_points (the undercut lip is a convex edge).
+  bool end_corner_refine = false;
 };
 
 // A circular round of radius rho tangent to the upper (drive) flank X(xi) and to the tip circle,

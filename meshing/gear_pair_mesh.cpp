@@ -530,6 +530,7 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
     s->spacing_fine = 0.02 * params.module;
     s->spacing_coarse = 0.02 * params.module;
     s->tip_edge_radius = st.tip_edge_radius;
+    s->end_corner_refine = st.off_flank_corner_refinement;
     if (st.refine_off_flank_contact)
       for (const auto& cp : model.pairs)
         if (cp.in_contact && !cp.on_flanks) s->end_refine_labels.push_back(cp.pair);

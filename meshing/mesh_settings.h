@@ -43,6 +43,9 @@ struct MeshSettings {
   // contact-point refinement has no vertex to sit on: without it that switch did not converge up
   // to level 4 (fem/README.md, "Verdict on convergence").
   bool refine_off_flank_contact = true;
+  // With it, the involute start of such a pair's teeth gets the tip-corner size too: there the
+  // undercut pinion's lip (involute meets trochoid in a convex edge) bears on the wheel.
+  bool off_flank_corner_refinement = false;
   // Element size at the drive-side tip corners of the teeth with contact surfaces (both gears
   // refined around each corner), relative to the contact-point size; 0 = no corner refinement.
   // Beside the zone switches a corner carries load on the other flank past the kinematic path

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # The default FE level is a measured choice, checked against the shipped convergence studies
-# (reports/results/<case>/convergence_solutions.csv, levels 0-4, six sentinels; model 0.6.0, each
-# with 29 of 30 solves: one level-4 solve timed out, fem/README.md). The verdicts are recorded:
-# this test fails (to be updated) the day a study or the GCI analysis moves.
-#   chen2021_c025 certifies fem.level = 2 and the coarser level 1;
-#   chen2021 certifies no level: its load-extended sentinel before P (the wheel tip corner on the
-#   undercut pinion's flank) changes by -0.18 / -0.17 % per level at L2-L4, so p is forced to 0.5
-#   (1.59 % at L2); the other five sentinels are <= 0.41 % at L2;
+# (reports/results/<case>/convergence_solutions.csv, levels 0-4, six sentinels; model 0.6.0). The
+# verdicts are recorded: this test fails (to be updated) the day a study or the GCI analysis moves.
+#   chen2021_c025 (29 of 30 solves: the level-4 solve before P does not converge in its 1.1 T step)
+#   certifies level 1, the default (0.689 %), and level 2 (0.326 %);
+#   chen2021 (30 of 30) certifies no level: the STP->DTP switch (theta = 0, the undercut pinion's
+#   lip against the entering wheel's tip) changes by -0.12 % then -0.29 % at L2-L3-L4, so p is
+#   forced to 0.5 (2.94 % at L1), and the load-extended sentinel before P by -0.18 / -0.17 % (1.98 %
+#   at L1); the other four are <= 0.88 % at L1;
 #   the model 0.5.0 study with a 0.25 mm tip edge round (tip_round_025/) certifies no level.
 # Also checks the warning for an uncertified level and the note for a finer one.
 set -euo pipefail
@@ -21,20 +22,25 @@ expect() {  # expect FILE TEXT
 
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 analyse "$src/cases/chen2021_c025.toml" "$study" c025
-expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 2)"
+expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/c025.log" "level 1: largest GCI over 6 of 6 sentinels = 0.689 %"
 expect "$work/c025.log" "level 2: largest GCI over 6 of 6 sentinels = 0.326 %"
-expect "$work/c025.err" "note: fem.level = 2 is certified, and so is the coarser level 1"
-echo "chen2021_c025: default fem.level = 2 certified (0.326 %), and level 1 (0.689 %)"
+if grep -q "warning\|note" "$work/c025.err"; then cat "$work/c025.err"; exit 1; fi  # the default is the coarsest
+echo "chen2021_c025: default fem.level = 1 certified (0.689 %), level 2 too (0.326 %)"
 
 study=$src/reports/results/chen2021/convergence_solutions.csv
 analyse "$src/cases/chen2021.toml" "$study" chen2021
 expect "$work/chen2021.log" "No level reached GCI <= 1 % at every sentinel"
-expect "$work/chen2021.log" "level 2: largest GCI over 6 of 6 sentinels = 1.588 %"
-expect "$work/chen2021.err" "warning: fem.level = 2 is not certified by this study"
-grep -v extended_dtp_before_switch "$study" > "$work/chen2021_five.csv"
+expect "$work/chen2021.log" "level 1: largest GCI over 6 of 6 sentinels = 2.941 %"
+expect "$work/chen2021.log" "level 2: largest GCI over 6 of 6 sentinels = 2.438 %"
+expect "$work/chen2021.err" "warning: fem.level = 1 is not certified by this study"
+grep -v switch_stp_to_dtp "$study" > "$work/chen2021_five.csv"
 analyse "$src/cases/chen2021.toml" "$work/chen2021_five.csv" chen2021_five
-expect "$work/chen2021_five.log" "level 2: largest GCI over 5 of 6 sentinels = 0.409 %"
-echo "chen2021: recorded verdict holds (no level; 1.59 % at L2 before P, the other five <= 0.41 %)"
+expect "$work/chen2021_five.log" "level 1: largest GCI over 5 of 6 sentinels = 1.979 %"
+grep -v "switch_stp_to_dtp\|extended_dtp_before_switch" "$study" > "$work/chen2021_four.csv"
+analyse "$src/cases/chen2021.toml" "$work/chen2021_four.csv" chen2021_four
+expect "$work/chen2021_four.log" "level 1: largest GCI over 4 of 6 sentinels = 0.876 %"
+echo "chen2021: recorded verdict holds (no level; at L1 2.94 % at theta = 0, 1.98 % before P, the other four <= 0.88 %)"
 
 # The same pair with a 0.25 mm tip edge round (model 0.5.0, tip_round_025/): still no level; the
 # load-extended sentinel after theta_d keeps every level above 1 %, the other five certify level 2.

@@ -53,6 +53,27 @@ TEST_CASE("Runner accepts a clean job, passes threads and keeps the logs", "[fem
   CHECK(gearval::read_file(root / "good" / "stderr.txt") == "warn\n");
 }
 
+TEST_CASE("Runner keeps ccx's freed memory in its heap unless told not to or the user set MALLOC_*",
+          "[fem][runner]") {
+  const auto exe = fake("heap", std::string("echo \"${MALLOC_MMAP_THRESHOLD_-unset} ${MALLOC_TRIM_THRESHOLD_-unset}\" > env.txt\n"
+                                           "printf '") + good_dat + "' > job.dat");
+  ::unsetenv("MALLOC_MMAP_THRESHOLD_");
+  ::unsetenv("MALLOC_TRIM_THRESHOLD_");
+  ::unsetenv("MALLOC_ARENA_MAX");
+  CcxJob on = job("heap_on");
+  run_ccx(on, exe);
+  CHECK(gearval::read_file(root / "heap_on" / "env.txt") == "4294967296 4294967296\n");
+  CcxJob off = job("heap_off");
+  off.keep_heap = false;
+  run_ccx(off, exe);
+  CHECK(gearval::read_file(root / "heap_off" / "env.txt") == "unset unset\n");
+  // Any MALLOC_* of the user's: theirs alone reach ccx.
+  ::setenv("MALLOC_ARENA_MAX", "1", 1);
+  run_ccx(job("heap_user"), exe);
+  ::unsetenv("MALLOC_ARENA_MAX");
+  CHECK(gearval::read_file(root / "heap_user" / "env.txt") == "unset unset\n");
+}
+
 TEST_CASE("Runner detects each failure mode and names job, reason and log", "[fem][runner]") {
   const std::string write_dat = std::string("printf '") + good_dat + "' > job.dat\n";
   SECTION("exit 0 with *ERROR in stdout") {
