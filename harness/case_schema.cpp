@@ -379,7 +379,7 @@ std::vector<CaseKey> build_schema() {
                      "refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic "
                         "contact lies off the involutes (undercut): the contact-point size has no vertex there",
                         [](Case& c, bool v) { c.mesh.refine_off_flank_contact = v; }));
-    s.push_back(flag("mesh.off_flank_corner_refinement", false,
+    s.push_back(flag("mesh.off_flank_corner_refinement", true,
                      "with mesh.refine_off_flank_contact: give the involute start of those teeth the "
                      "tip-corner size (mesh.corner_size_factor) too, for the undercut lip (a convex edge)",
                      [](Case& c, bool v) { c.mesh.off_flank_corner_refinement = v; }));

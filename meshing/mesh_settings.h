@@ -44,8 +44,10 @@ struct MeshSettings {
   // to level 4 (fem/README.md, "Verdict on convergence").
   bool refine_off_flank_contact = true;
   // With it, the involute start of such a pair's teeth gets the tip-corner size too: there the
-  // undercut pinion's lip (involute meets trochoid in a convex edge) bears on the wheel.
-  bool off_flank_corner_refinement = false;
+  // undercut pinion's lip (involute meets trochoid in a convex edge) bears on the wheel; without
+  // it chen2021's STP->DTP switch drifted by -0.12 % then -0.29 % per level at L2-L4 (model 0.7.0,
+  // fem/README.md, "Default level").
+  bool off_flank_corner_refinement = true;
   // Element size at the drive-side tip corners of the teeth with contact surfaces (both gears
   // refined around each corner), relative to the contact-point size; 0 = no corner refinement.
   // Beside the zone switches a corner carries load on the other flank past the kinematic path

@@ -4,10 +4,10 @@
 # verdicts are recorded: this test fails (to be updated) the day a study or the GCI analysis moves.
 #   chen2021_c025 (29 of 30 solves: the level-4 solve before P does not converge in its 1.1 T step)
 #   certifies level 1, the default (0.689 %), and level 2 (0.326 %);
-#   chen2021 (30 of 30) certifies no level: the STP->DTP switch (theta = 0, the undercut pinion's
-#   lip against the entering wheel's tip) changes by -0.12 % then -0.29 % at L2-L3-L4, so p is
-#   forced to 0.5 (2.94 % at L1), and the load-extended sentinel before P by -0.18 / -0.17 % (1.98 %
-#   at L1); the other four are <= 0.88 % at L1;
+#   chen2021 (30 of 30; its STP->DTP switch rows from model 0.7.0, which gives the undercut lip the
+#   tip-corner size) certifies no level: the load-extended sentinel before P (the wheel tip corner
+#   on the pinion flank) changes by -0.18 / -0.17 % per level at L2-L4, so p is forced to 0.5
+#   (1.98 % at L1, 1.59 % at L2); the other five are <= 0.88 % at L1 and <= 0.41 % at L2;
 #   the model 0.5.0 study with a 0.25 mm tip edge round (tip_round_025/) certifies no level.
 # Also checks the warning for an uncertified level and the note for a finer one.
 set -euo pipefail
@@ -31,16 +31,14 @@ echo "chen2021_c025: default fem.level = 1 certified (0.689 %), level 2 too (0.3
 study=$src/reports/results/chen2021/convergence_solutions.csv
 analyse "$src/cases/chen2021.toml" "$study" chen2021
 expect "$work/chen2021.log" "No level reached GCI <= 1 % at every sentinel"
-expect "$work/chen2021.log" "level 1: largest GCI over 6 of 6 sentinels = 2.941 %"
-expect "$work/chen2021.log" "level 2: largest GCI over 6 of 6 sentinels = 2.438 %"
+expect "$work/chen2021.log" "level 1: largest GCI over 6 of 6 sentinels = 1.979 %"
+expect "$work/chen2021.log" "level 2: largest GCI over 6 of 6 sentinels = 1.588 %"
 expect "$work/chen2021.err" "warning: fem.level = 1 is not certified by this study"
-grep -v switch_stp_to_dtp "$study" > "$work/chen2021_five.csv"
+grep -v extended_dtp_before_switch "$study" > "$work/chen2021_five.csv"
 analyse "$src/cases/chen2021.toml" "$work/chen2021_five.csv" chen2021_five
-expect "$work/chen2021_five.log" "level 1: largest GCI over 5 of 6 sentinels = 1.979 %"
-grep -v "switch_stp_to_dtp\|extended_dtp_before_switch" "$study" > "$work/chen2021_four.csv"
-analyse "$src/cases/chen2021.toml" "$work/chen2021_four.csv" chen2021_four
-expect "$work/chen2021_four.log" "level 1: largest GCI over 4 of 6 sentinels = 0.876 %"
-echo "chen2021: recorded verdict holds (no level; at L1 2.94 % at theta = 0, 1.98 % before P, the other four <= 0.88 %)"
+expect "$work/chen2021_five.log" "level 1: largest GCI over 5 of 6 sentinels = 0.876 %"
+expect "$work/chen2021_five.log" "level 2: largest GCI over 5 of 6 sentinels = 0.409 %"
+echo "chen2021: recorded verdict holds (no level; 1.98 % at L1 before P, the other five <= 0.88 %)"
 
 # The same pair with a 0.25 mm tip edge round (model 0.5.0, tip_round_025/): still no level; the
 # load-extended sentinel after theta_d keeps every level above 1 %, the other five certify level 2.

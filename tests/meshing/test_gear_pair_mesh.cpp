@@ -432,37 +432,60 @@ TEST_CASE("tip_edge_radius rounds the meshed tip corners and moves the involute 
   CHECK(flank_top(0) == gearval::test::near(Ra, 1e-9));
 }
 
+namespace {
+// Length of pair 0's pinion drive-flank edge nearest the pinion centre (at the involute start),
+// checking that pair 0's kinematic contact lies off the involutes (Table 1, theta = 0).
+double edge_at_involute_start(const MeshRequest& r) {
+  const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
+  bool off = false;
+  for (const auto& p : model.pairs)
+    if (p.pair == 0) off = p.in_contact && !p.on_flanks;
+  REQUIRE(off);
+  const Mesh& m = model.mesh;
+  const Point2 c = model.pinion_centre;
+  double r_min = 1e9, length = 0;
+  for (const Face& f : m.surfaces.at("pinion_flank_0")) {
+    const Element& e = m.elements[f.element - 1];
+    const int nc = face_count(e.type);
+    const Node& a = m.nodes[e.nodes[f.face - 1] - 1];
+    const Node& b = m.nodes[e.nodes[f.face % nc] - 1];
+    const double rr = std::min(std::hypot(a.x - c[0], a.y - c[1]), std::hypot(b.x - c[0], b.y - c[1]));
+    if (rr < r_min) r_min = rr, length = std::hypot(b.x - a.x, b.y - a.y);
+  }
+  return length;
+}
+}  // namespace
+
 TEST_CASE("refine_off_flank_contact refines the undercut pinion's involute start at theta = 0", "[mesh]") {
   // Table 1 (c* = 0.5): at theta = 0 pair 0's kinematic contact lies below the pinion involute,
   // so the contact-point size has no vertex; the option puts it on the flank ends instead.
-  auto edge_at_involute_start = [](bool refine) {
+  auto edge = [](bool refine) {
     MeshRequest r = request(0.0);
     r.settings.refine_off_flank_contact = refine;
+    r.settings.off_flank_corner_refinement = false;
     // The wheel's tip corner bears on that spot, so the corner field (model 0.6.0) refines it
     // as well (0.032 mm without this option, 0.030 mm with it); off here to see the option alone.
     r.settings.corner_size_factor = 0;
-    const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
-    bool off = false;
-    for (const auto& p : model.pairs)
-      if (p.pair == 0) off = p.in_contact && !p.on_flanks;
-    REQUIRE(off);
-    const Mesh& m = model.mesh;
-    const Point2 c = model.pinion_centre;
-    double r_min = 1e9, length = 0;
-    for (const Face& f : m.surfaces.at("pinion_flank_0")) {
-      const Element& e = m.elements[f.element - 1];
-      const int nc = face_count(e.type);
-      const Node& a = m.nodes[e.nodes[f.face - 1] - 1];
-      const Node& b = m.nodes[e.nodes[f.face % nc] - 1];
-      const double rr = std::min(std::hypot(a.x - c[0], a.y - c[1]), std::hypot(b.x - c[0], b.y - c[1]));
-      if (rr < r_min) r_min = rr, length = std::hypot(b.x - a.x, b.y - a.y);
-    }
-    return length;
+    return edge_at_involute_start(r);
   };
-  const double h_off = edge_at_involute_start(false), h_on = edge_at_involute_start(true);
+  const double h_off = edge(false), h_on = edge(true);
   INFO("edge at the involute start: " << h_off * 1e3 << " mm without, " << h_on * 1e3 << " mm with");
   CHECK(h_on < 0.6 * h_off);
   CHECK(h_on <= 0.4e-3 * 0.35 * 1.5);  // level 0 contact size 0.14 mm, Gmsh within 50 %
+}
+
+TEST_CASE("off_flank_corner_refinement gives the undercut lip the tip-corner size", "[mesh]") {
+  // Same spot, corner field on: beside the wheel's tip corner the lip gets ~0.03 mm from that
+  // corner's field alone; as a corner point of its own it gets the corner size, 0.125 * 0.14 mm.
+  auto edge = [](bool lip) {
+    MeshRequest r = request(0.0);
+    r.settings.off_flank_corner_refinement = lip;
+    return edge_at_involute_start(r);
+  };
+  const double h_off = edge(false), h_on = edge(true);
+  INFO("edge at the involute start: " << h_off * 1e6 << " um without, " << h_on * 1e6 << " um with");
+  CHECK(h_on <= 1.5 * 17.5e-6);
+  CHECK(h_off > 1.5 * 17.5e-6);
 }
 
 TEST_CASE("a kinematic contact on the tip edge round is off the modelled involutes", "[mesh]") {
