@@ -34,7 +34,7 @@ struct FemSettings {
   double penalty_factor = 10.0;
   int level = 1;          // mesh level of FE solves (overrides mesh.level): the coarsest the GCI
                           // study certifies at <= 1 % for c* = 0.25; none is for chen2021
-                          // (fem/README.md, "Mesh convergence")
+                          // (fem/README.md, "Default level")
   int positions = 24;     // positions per mesh period (sweep default)
   std::vector<double> cycles = {0.0, 2.25e5};  // wear states a campaign solves (Table 2's)
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)

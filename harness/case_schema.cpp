@@ -280,7 +280,7 @@ std::vector<CaseKey> build_schema() {
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
     s.push_back(integer("fem.level", 1, "mesh level of FE solves; 1 is the coarsest level the GCI study (fem.convergence_levels) "
                         "certifies at <= 1 % for c* = 0.25; for chen2021 no level up to 4 is, one load-extended "
-                        "sentinel converging slowly (fem/README.md, \"Mesh convergence\")", 0, 10,
+                        "sentinel converging slowly (fem/README.md, \"Default level\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
     s.push_back(integer("fem.positions", 24, "FE positions per mesh period", 1, 10000,
