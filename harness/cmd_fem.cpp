@@ -7,7 +7,8 @@
 //                            tvms_fem.csv is byte-identical between reruns)
 //   DIR/case_resolved.toml   the resolved case
 //   DIR/work/<job>/          ccx work directories (deck, stdout, .sta/.cvg/.dat)
-// With --convergence: sentinel positions (DTP middle, STP middle, both kinematic switches) on
+// With --convergence: eight sentinel positions (DTP middle, STP middle, both kinematic switches
+// and the sweep's positions 0.02 P on either side of each; study_sentinels) on
 // fem.convergence_levels (>= 3), Roache GCI per consecutive triplet -> DIR/convergence.csv, each
 // level's GCI (fem.gci_reference) -> DIR/convergence_levels.csv, and convergence_solutions.csv,
 // convergence_timing.csv. --from-solutions FILE re-analyses an earlier study without solving.
@@ -198,16 +199,25 @@ struct StudySolve {
   std::string checks;
 };
 
-// DTP middle, STP middle, both kinematic zone changes and the load-extended DTP beside each.
+// DTP middle, STP middle, both kinematic zone changes, and the sweep's near-switch positions on
+// either side of each change.
 std::vector<std::pair<std::string, double>> study_sentinels(const analytic::GearPair& pair) {
   const double P = pair.mesh_period(), td = pair.dtp_duration(), eps = fem::switch_offset_fraction * P;
   // The two load-extended positions are sweep positions on the STP side of both switches, where
   // the leaving or entering pair's tip corner still carries load (theory STP, FE DTP): the
   // hardest contact state of a sweep, which the four sentinels at the kinematic zones miss
-  // (L1 there was 1-2 % off L4, the others < 0.8 %; fem/README.md).
-  return {{"dtp_middle", 0.5 * td},          {"stp_middle", 0.5 * (td + P)},
-          {"switch_stp_to_dtp", 0.0},         {"switch_dtp_to_stp", td},
-          {"extended_dtp_after_switch", td + eps}, {"extended_dtp_before_switch", P - eps}};
+  // (L1 there was 1-2 % off L4, the others < 0.8 %; fem/README.md). The two on the DTP side have
+  // a kinematic contact next to a tooth end: the entering pair's at the wheel tip corner (on an
+  // undercut pinion, on the lip where its involute starts), the leaving pair's at the pinion tip
+  // corner. Without them chen2021's theta = 0.0079 moved 0.7 % with the lip field, unmeasured.
+  return {{"dtp_middle", 0.5 * td},
+          {"stp_middle", 0.5 * (td + P)},
+          {"switch_stp_to_dtp", 0.0},
+          {"switch_dtp_to_stp", td},
+          {"extended_dtp_after_switch", td + eps},
+          {"extended_dtp_before_switch", P - eps},
+          {"dtp_after_entry", eps},
+          {"dtp_before_exit", td - eps}};
 }
 
 std::string solutions_csv(const std::vector<StudySolve>& solves) {
