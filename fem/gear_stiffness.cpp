@@ -496,6 +496,26 @@ std::vector<double> period_positions(const analytic::GearPair& pair, int n) {
   return t;
 }
 
+std::vector<std::pair<std::string, double>> study_sentinels(const analytic::GearPair& pair) {
+  const double P = pair.mesh_period(), td = pair.dtp_duration(), eps = switch_offset_fraction * P;
+  // The two load-extended positions are sweep positions on the STP side of both switches, where
+  // the leaving or entering pair's tip corner still carries load (theory STP, FE DTP): the
+  // hardest contact state of a sweep, which the four sentinels at the kinematic zones miss
+  // (L1 there was 1-2 % off L4, the others < 0.8 %; fem/README.md). The two on the DTP side have
+  // a kinematic contact next to a tooth end: the entering pair's at the wheel tip corner (on an
+  // undercut pinion, on the lip where its involute starts), the leaving pair's at the pinion tip
+  // corner (chen2021's theta = 0.0079, where the lip bears, had moved 0.7 % with the lip field
+  // while no sentinel measured it; fem/README.md, "Eight sentinels").
+  return {{"dtp_middle", 0.5 * td},
+          {"stp_middle", 0.5 * (td + P)},
+          {"switch_stp_to_dtp", 0.0},
+          {"switch_dtp_to_stp", td},
+          {"extended_dtp_after_switch", td + eps},
+          {"extended_dtp_before_switch", P - eps},
+          {"dtp_after_entry", eps},
+          {"dtp_before_exit", td - eps}};
+}
+
 namespace {
 // Distance of theta (reduced into one period) to the nearest zone switch (0, theta_d or P) [rad].
 double switch_distance(const analytic::GearPair& pair, double theta) {

@@ -27,6 +27,7 @@
 #pragma once
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "analytic/gear_geometry.h"
@@ -98,6 +99,11 @@ ContactFormulation contact_formulation(const Case& c);
 // uniform only).
 inline constexpr double switch_offset_fraction = 0.02;
 std::vector<double> period_positions(const analytic::GearPair& pair, int n);
+
+// Sentinels of the mesh convergence study (name, theta [rad]): the middles of both zones, both
+// kinematic switches, and the sweep's points switch_offset_fraction of a period on either side
+// of each switch (the same doubles period_positions gives them).
+std::vector<std::pair<std::string, double>> study_sentinels(const analytic::GearPair& pair);
 
 // Theory STP within this fraction of the mesh period of a zone switch: where the FE's loaded DTP
 // extends past the kinematic one (measured 0.06-0.09 P for the Table 1 pair).

@@ -104,8 +104,11 @@ Plan plan_campaign(const CampaignOptions& o) {
       conv.case_name = c.name;
       conv.cycles = 0;
       conv.label = fmt::format("{} fem convergence", c.name);
-      conv.key = sha256_hex("convergence\n" + base);
-      // The study is the campaign's longest job (30 solves; its first 20 took 22 min on one core):
+      // The sentinels are the study's design: a study of other positions is another job.
+      std::string design;
+      for (const auto& [name, theta] : fem::study_sentinels(pair)) design += name + "=" + number_arg(theta) + "\n";
+      conv.key = sha256_hex("convergence\n" + design + base);
+      // The study is the campaign's longest job (40 solves; with six sentinels the first 20 took 22 min on one core):
       // run serially it is the critical path, so locally it solves up to -j of them at once, each
       // counted against the memory budget. (Slurm gives every job one CPU.) -j does not change its
       // results, so it is not in the cache key.

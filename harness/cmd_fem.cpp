@@ -199,27 +199,6 @@ struct StudySolve {
   std::string checks;
 };
 
-// DTP middle, STP middle, both kinematic zone changes, and the sweep's near-switch positions on
-// either side of each change.
-std::vector<std::pair<std::string, double>> study_sentinels(const analytic::GearPair& pair) {
-  const double P = pair.mesh_period(), td = pair.dtp_duration(), eps = fem::switch_offset_fraction * P;
-  // The two load-extended positions are sweep positions on the STP side of both switches, where
-  // the leaving or entering pair's tip corner still carries load (theory STP, FE DTP): the
-  // hardest contact state of a sweep, which the four sentinels at the kinematic zones miss
-  // (L1 there was 1-2 % off L4, the others < 0.8 %; fem/README.md). The two on the DTP side have
-  // a kinematic contact next to a tooth end: the entering pair's at the wheel tip corner (on an
-  // undercut pinion, on the lip where its involute starts), the leaving pair's at the pinion tip
-  // corner. Without them chen2021's theta = 0.0079 moved 0.7 % with the lip field, unmeasured.
-  return {{"dtp_middle", 0.5 * td},
-          {"stp_middle", 0.5 * (td + P)},
-          {"switch_stp_to_dtp", 0.0},
-          {"switch_dtp_to_stp", td},
-          {"extended_dtp_after_switch", td + eps},
-          {"extended_dtp_before_switch", P - eps},
-          {"dtp_after_entry", eps},
-          {"dtp_before_exit", td - eps}};
-}
-
 std::string solutions_csv(const std::vector<StudySolve>& solves) {
   CsvTable sol({"sentinel", "theta_rad", "level", "elements", "nodes", "zone_theory", "zone_fe", "k_N_per_m",
                 "k_tangent_N_per_m", "checks"});
@@ -377,7 +356,7 @@ void analyse_convergence(const Case& c, const std::vector<std::pair<std::string,
 
 void convergence(const Case& c, const FemOptions& o, const std::vector<int>& levels, const fs::path& out) {
   const analytic::GearPair pair(c.gear);
-  const auto sentinels = study_sentinels(pair);
+  const auto sentinels = fem::study_sentinels(pair);
   if (levels.size() < 3) throw InputError("--levels: the GCI needs at least 3 distinct levels");
   if (!o.from_solutions.empty()) {  // re-analysis only: no solves
     const auto solves = read_solutions(o.from_solutions, sentinels);

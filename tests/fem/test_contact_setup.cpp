@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -121,6 +122,51 @@ TEST_CASE("a sweep starts the positions beside the zone switches first", "[fem]"
   const std::vector<double> thetas = {0.5 * td, 0.0, 0.5 * (td + P), P + td + 0.01, P - 0.03};
   const std::vector<std::size_t> order = hardest_first(pair, thetas);
   CHECK(order == std::vector<std::size_t>{1, 3, 4, 2, 0});  // distances 0, 0.01, 0.03, 0.088, 0.108
+}
+
+TEST_CASE("the study's switch and near-switch sentinels are the sweep's own positions", "[fem]") {
+  // A sentinel beside a sweep position would measure a contact state the sweep never solves, and
+  // one at the wrong sweep position another state than its name says (session 8 first solved
+  // dtp_before_exit by hand at the grid point 0.000125 rad before theta_d, not 0.02 P before it).
+  const analytic::GearPair pair(analytic::GearPairParameters{});
+  const double P = pair.mesh_period(), td = pair.dtp_duration();
+  const auto sweep = period_positions(pair, 24);
+  const auto sentinels = study_sentinels(pair);
+  REQUIRE(sentinels.size() == 8);
+  std::set<std::string> names;
+  int on_sweep = 0;
+  for (const auto& [name, theta] : sentinels) {
+    INFO(name << " at " << theta);
+    names.insert(name);
+    CHECK(theta >= 0);
+    CHECK(theta < P);
+    if (name.find("middle") != std::string::npos) {
+      CHECK(std::abs(pair.reduce(theta) - (name == "dtp_middle" ? 0.5 * td : 0.5 * (td + P))) < 1e-15);
+      continue;
+    }
+    if (name == "switch_dtp_to_stp") {  // theta_d itself: the sweep brackets it at theta_d -/+ 0.02 P
+      CHECK(theta == td);
+      continue;
+    }
+    CHECK(std::find(sweep.begin(), sweep.end(), theta) != sweep.end());  // the same double
+    ++on_sweep;
+  }
+  CHECK(names.size() == 8);
+  CHECK(on_sweep == 5);  // theta = 0 and the four at 0.02 P beside the switches
+  // Zones: the DTP-side near-switch sentinels are DTP in theory, the load-extended ones STP.
+  const auto theta_of = [&](const char* n) {
+    return std::find_if(sentinels.begin(), sentinels.end(), [&](const auto& s) { return s.first == n; })->second;
+  };
+  CHECK(pair.zone(theta_of("dtp_after_entry")) == analytic::MeshZone::dtp);
+  CHECK(pair.zone(theta_of("dtp_before_exit")) == analytic::MeshZone::dtp);
+  CHECK(pair.zone(theta_of("extended_dtp_after_switch")) == analytic::MeshZone::stp);
+  CHECK(pair.zone(theta_of("extended_dtp_before_switch")) == analytic::MeshZone::stp);
+  // Each near-switch sentinel 0.02 P from its switch, on the side its name says.
+  const double eps = switch_offset_fraction * P;
+  CHECK(std::abs(theta_of("dtp_after_entry") - eps) < 1e-15);
+  CHECK(std::abs(td - theta_of("dtp_before_exit") - eps) < 1e-15);
+  CHECK(std::abs(theta_of("extended_dtp_after_switch") - td - eps) < 1e-15);
+  CHECK(std::abs(P - theta_of("extended_dtp_before_switch") - eps) < 1e-15);
 }
 
 TEST_CASE("a small first load increment only at the load-extended positions", "[fem]") {
