@@ -9,6 +9,7 @@
 #include <unistd.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -63,6 +64,24 @@ std::string first_line_with(const std::string& text, const std::string& needle, 
   for (char c : s)
     if (!(c == ' ' && !out.empty() && out.back() == ' ')) out += c;
   return out;
+}
+
+// The first expected block (only the required ones if required_only) that job.dat lacks or
+// holds incomplete; empty if none.
+std::string block_problem(const DatFile& dat, const std::vector<ExpectedBlock>& expected, bool required_only) {
+  for (const auto& e : expected) {
+    if (required_only && !e.required) continue;
+    const DatBlock* b = dat.find(e.kind, e.set, e.time);
+    if (!b) return fmt::format("job.dat lacks the '{}' block for set '{}' at time {}", e.kind, e.set, e.time);
+    if (static_cast<int>(b->ids.size()) < e.min_rows)
+      return fmt::format("job.dat block '{}' for set '{}' at time {} is incomplete ({} of {} rows)", e.kind, e.set,
+                         e.time, b->ids.size(), e.min_rows);
+    for (std::size_t r = 0; r < b->values.size(); ++r)
+      if (static_cast<int>(b->values[r].size()) != e.values)
+        return fmt::format("job.dat block '{}' for set '{}' at time {} is incomplete (row {} has {} of {} values)",
+                           e.kind, e.set, e.time, r + 1, b->values[r].size(), e.values);
+  }
+  return {};
 }
 
 }  // namespace
@@ -146,15 +165,32 @@ CcxRun run_ccx(const CcxJob& job_in, const std::string& executable) {
   run.dir = job.dir;
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   run.max_rss_kb = ru.ru_maxrss;
+  const fs::path dat = job.dir / "job.dat";
+  // A failure after every required block was written loses only optional steps: the run stands,
+  // with the reason beside it. Otherwise (or when nothing is optional) the job failed.
+  const bool some_optional =
+      std::any_of(job.expected.begin(), job.expected.end(), [](const ExpectedBlock& e) { return !e.required; });
+  auto failed = [&](const std::string& reason) {
+    if (some_optional && fs::exists(dat)) {
+      DatFile d = parse_dat(read_file(dat));
+      if (block_problem(d, job.expected, true).empty()) {
+        run.dat = std::move(d);
+        run.failure = fmt::format("ccx job '{}' did not finish: {} (log: {})", job.name, reason, log.string());
+        return true;
+      }
+    }
+    throw fail(reason);
+  };
 
-  if (timed_out) throw fail(fmt::format("timed out after {:.0f} s (killed)", job.timeout_s));
+  if (timed_out && failed(fmt::format("timed out after {:.0f} s (killed)", job.timeout_s))) return run;
   const std::string stdout_text = slurp(log);
   const std::string error_line = first_line_with(stdout_text, "*ERROR");
   const std::string spooles = first_line_with(slurp(job.dir / "spooles.out"), "error", 1);
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    throw fail(fmt::format("killed by signal {} ({}){}", sig, sig == SIGSEGV ? "segmentation fault" : strsignal(sig),
-                           error_line.empty() ? "" : "; " + error_line));
+    failed(fmt::format("killed by signal {} ({}){}", sig, sig == SIGSEGV ? "segmentation fault" : strsignal(sig),
+                       error_line.empty() ? "" : "; " + error_line));
+    return run;
   }
   const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   if (rc == 127) throw fail(fmt::format("could not execute '{}'", exe));
@@ -163,23 +199,16 @@ CcxRun run_ccx(const CcxJob& job_in, const std::string& executable) {
     if (!error_line.empty()) why += "; " + error_line;
     if (!spooles.empty()) why += "; spooles.out: " + spooles;
     if (rc == 255 && error_line.empty() && spooles.empty()) why += " (singular system?)";
-    throw fail(why);
+    failed(why);
+    return run;
   }
-  if (!error_line.empty()) throw fail("exit code 0 but stdout has " + error_line);
-  const fs::path dat = job.dir / "job.dat";
+  if (!error_line.empty()) {
+    failed("exit code 0 but stdout has " + error_line);
+    return run;
+  }
   if (!fs::exists(dat)) throw fail("no job.dat written");
   run.dat = parse_dat(read_file(dat));
-  for (const auto& e : job.expected) {
-    const DatBlock* b = run.dat.find(e.kind, e.set, e.time);
-    if (!b) throw fail(fmt::format("job.dat lacks the '{}' block for set '{}' at time {}", e.kind, e.set, e.time));
-    if (static_cast<int>(b->ids.size()) < e.min_rows)
-      throw fail(fmt::format("job.dat block '{}' for set '{}' at time {} is incomplete ({} of {} rows)", e.kind,
-                             e.set, e.time, b->ids.size(), e.min_rows));
-    for (std::size_t r = 0; r < b->values.size(); ++r)
-      if (static_cast<int>(b->values[r].size()) != e.values)
-        throw fail(fmt::format("job.dat block '{}' for set '{}' at time {} is incomplete (row {} has {} of {} values)",
-                               e.kind, e.set, e.time, r + 1, b->values[r].size(), e.values));
-  }
+  if (const std::string problem = block_problem(run.dat, job.expected, false); !problem.empty()) failed(problem);
   return run;
 }
 

@@ -19,6 +19,9 @@ struct ExpectedBlock {
   double time = 0;    // total time [-]
   int min_rows = 1;
   int values = 3;  // numbers per row after the id (vx,vy,vz / fx,fy,fz / press,tang1,tang2)
+  // false: the block belongs to a step the caller can do without (the gear solve's 1.1 T step,
+  // there only for the tangent stiffness). A job with such blocks may end early, see run_ccx.
+  bool required = true;
 };
 
 struct CcxJob {
@@ -36,6 +39,9 @@ struct CcxJob {
 };
 
 struct CcxRun {
+  // Empty: the job succeeded. Otherwise why ccx did not finish, for a job that failed after
+  // writing every required block (only possible when some expected blocks are not required).
+  std::string failure;
   DatFile dat;
   std::filesystem::path dir;
   double wall_s = 0;       // [s]
@@ -46,7 +52,9 @@ struct CcxRun {
 std::string ccx_executable();
 
 // Runs the job; stdout.txt / stderr.txt and ccx's job.sta, job.cvg, job.dat, job.12d stay in
-// job.dir. Throws ToolError("ccx job 'NAME' failed: REASON (log: PATH)") on any failure.
+// job.dir. Throws ToolError("ccx job 'NAME' failed: REASON (log: PATH)") on any failure, except
+// that a job whose ccx fails (error, crash, timeout, missing block) after job.dat holds every
+// required block complete returns normally, with the reason in CcxRun::failure.
 CcxRun run_ccx(const CcxJob& job, const std::string& executable = ccx_executable());
 
 }  // namespace gearval::fem

@@ -309,32 +309,62 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   job.keep_heap = c.fem.ccx_keep_heap;
   const bool s2s = spec.contact == ContactFormulation::surface_to_surface;
   const int bore_nodes = static_cast<int>(mesh.node_sets.at("wheel_bore").size());
+  // Steps 1 and 2 give k; step 3 ((1 + s) T) only the tangent, so its blocks are optional: when
+  // only that step fails, the secant stands (seen: chen2021_c025 at level 4 before P, whose
+  // 1.1 T step cut back for 38 min while 0.9 T and T had converged).
   for (double t : {1.0, 2.0, 3.0}) {
-    job.expected.push_back({"displacements", "HUB_ROT", t, 1, 3});
-    job.expected.push_back({"total force", "WHEEL_BORE", t, 1, 3});
-    job.expected.push_back({"forces", "WHEEL_BORE", t, bore_nodes, 3});
-    job.expected.push_back({"contact stress", "", t, 1, s2s ? 4 : 3});
+    const bool required = t < 2.5;
+    job.expected.push_back({"displacements", "HUB_ROT", t, 1, 3, required});
+    job.expected.push_back({"total force", "WHEEL_BORE", t, 1, 3, required});
+    job.expected.push_back({"forces", "WHEEL_BORE", t, bore_nodes, 3, required});
+    job.expected.push_back({"contact stress", "", t, 1, s2s ? 4 : 3, required});
   }
-  if (!coast_p.empty()) {
-    job.expected.push_back({"displacements", "COAST_PINION", 3.0, static_cast<int>(coast_p.size()), 3});
-    job.expected.push_back({"displacements", "COAST_WHEEL", 3.0, static_cast<int>(coast_w_nodes.size()), 3});
-  }
+  if (!coast_p.empty())
+    for (double t : {2.0, 3.0}) {
+      job.expected.push_back({"displacements", "COAST_PINION", t, static_cast<int>(coast_p.size()), 3, t < 2.5});
+      job.expected.push_back({"displacements", "COAST_WHEEL", t, static_cast<int>(coast_w_nodes.size()), 3, t < 2.5});
+    }
   CcxRun run;
+  bool have_run = false;  // steps 1 and 2 complete
+  std::string failure;    // why the first attempt did not finish all three steps
   try {
     run = run_ccx(job);
+    have_run = true;
+    failure = run.failure;
   } catch (const ToolError& e) {
+    failure = e.what();
+  }
+  if (failure.find("too many cutbacks") != std::string::npos) {
     // Contact chattering near the zone switches ends in "too many cutbacks" at penalty factor 10
     // for a few positions; a 10x stiffer penalty converges there (measured: chen2021_c025 at
     // theta = 13.5 deg) and moves k by only 0.2-0.3 % (penalty study, fem/README.md). One retry,
-    // in its own directory, reported as a warning and in penalty_Pa_per_m.
-    if (std::string(e.what()).find("too many cutbacks") == std::string::npos) throw;
-    spec.penalty_stiffness = r.penalty = 10 * r.penalty;
-    job.deck = write_deck(mesh, spec).text;
-    job.dir = rq.dir / "retry_penalty_x10";
-    job.name = rq.name + " (retry, penalty x10)";
-    run = run_ccx(job);
-    r.warnings.push_back(fmt::format("first solve failed ({}); retried with penalty x10", e.what()));
+    // in its own directory, reported as a warning and in penalty_Pa_per_m. It replaces a first
+    // run that lost only its tangent step unless it loses that step too.
+    DeckSpec stiffer = spec;
+    stiffer.penalty_stiffness = 10 * r.penalty;
+    CcxJob retry = job;
+    retry.deck = write_deck(mesh, stiffer).text;
+    retry.dir = rq.dir / "retry_penalty_x10";
+    retry.name = rq.name + " (retry, penalty x10)";
+    try {
+      CcxRun again = run_ccx(retry);
+      if (again.failure.empty() || !have_run) {
+        run = std::move(again);
+        have_run = true;
+        r.penalty = stiffer.penalty_stiffness;
+        r.warnings.push_back(fmt::format("first solve failed ({}); retried with penalty x10", failure));
+        failure = run.failure;
+      }
+    } catch (const ToolError&) {
+      if (!have_run) throw;
+    }
   }
+  if (!have_run) throw ToolError(failure);
+  const bool tangent = failure.empty();
+  if (!tangent)
+    r.warnings.push_back(fmt::format("no tangent stiffness: the {:.2f} T step failed after 0.9 T and T converged; k "
+                                     "is the secant at T ({})",
+                                     1 + s, failure));
   r.solve_s = run.wall_s;
   r.max_rss_kb = run.max_rss_kb;
 
@@ -343,17 +373,18 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   auto rot = [&](double t) { return run.dat.find("displacements", "HUB_ROT", t)->values[0][2]; };
   r.rotation_low = rot(1.0);
   r.rotation = rot(2.0);
-  r.rotation_high = rot(3.0);
+  r.rotation_high = tangent ? rot(3.0) : std::numeric_limits<double>::quiet_NaN();
   if (!(r.rotation > 0))
     throw ToolError(fmt::format("ccx job '{}': non-positive pinion rotation {} rad (log: {})", rq.name, r.rotation,
                                 (rq.dir / "stdout.txt").string()));
   r.k_secant = T / (rb * rb * r.rotation);
-  r.k_tangent = 2 * s * T / (rb * rb * (r.rotation_high - r.rotation_low));
+  r.k_tangent = tangent ? 2 * s * T / (rb * rb * (r.rotation_high - r.rotation_low))
+                       : std::numeric_limits<double>::quiet_NaN();
   // Solver health: a contact solve can end a step on a wrong contact state without an error
   // (seen: theta(0.9 T) = 1.9 theta(T) after 10 iterations). The rotation must grow with the load
   // and the secant stiffness at (1 - s) T must be close to the one at T.
   const double k_low = (1 - s) * T / (rb * rb * r.rotation_low);
-  if (!(r.rotation_low > 0 && r.rotation_low < r.rotation && r.rotation < r.rotation_high) ||
+  if (!(r.rotation_low > 0 && r.rotation_low < r.rotation && (!tangent || r.rotation < r.rotation_high)) ||
       std::abs(k_low / r.k_secant - 1) > 0.1)
     r.check_failures.push_back(fmt::format(
         "load steps inconsistent: theta1 = {:.6e} / {:.6e} / {:.6e} rad at {:.2f} / 1 / {:.2f} T", r.rotation_low,
@@ -391,11 +422,11 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
         fmt::format("initial drive-flank gap off its expected value by {:.3e} m > 0.1 um", r.max_initial_gap));
   if (!touching) r.check_failures.push_back("no drive-flank pair touches in the initial geometry");
 
-  // Coast side under the highest load.
+  // Coast side under the highest load solved.
   if (!coast_p.empty()) {
     std::map<int, Point> u;
     for (const char* set : {"COAST_PINION", "COAST_WHEEL"}) {
-      const auto& b = *run.dat.find("displacements", set, 3.0);
+      const auto& b = *run.dat.find("displacements", set, tangent ? 3.0 : 2.0);
       for (std::size_t i = 0; i < b.ids.size(); ++i) u[b.ids[i]] = {b.values[i][0], b.values[i][1]};
     }
     r.coast_gap_loaded = coast_gap(u);

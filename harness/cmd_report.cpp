@@ -103,6 +103,11 @@ std::map<double, std::vector<FeRow>> read_fem(const fs::path& file, const std::s
     r.cycles = cell_number(d, i, c_cyc, origin);
     r.theta = cell_number(d, i, c_th, origin);
     r.k = cell_number(d, i, c_k, origin);
+    if (!std::isfinite(r.k))  // k_tangent of a solve whose (1 + s) T step failed
+      throw InputError(fmt::format("{}:{}: {} = {} at theta {} rad: that solve has no such stiffness (its "
+                                   "warning in `gearval fem` says why); compare with the other --fe-stiffness, "
+                                   "or re-solve that position",
+                                   origin, i + 2, k_column, d.rows[i][static_cast<std::size_t>(c_k)], r.theta));
     r.zone_theory = cell_zone(d, i, c_zt, origin);
     r.zone_fe = cell_zone(d, i, c_zf, origin);
     r.level = c_lv >= 0 ? static_cast<long long>(cell_number(d, i, c_lv, origin)) : 0;

@@ -16,3 +16,8 @@ add_test(NAME default_level_certified
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/default_level_certified.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/test_work/default_level_certified)
 set_tests_properties(default_level_certified PROPERTIES LABELS unit)
+# A failed tangent step keeps the secant; a failed step 2 fails the solve (real ccx, broken deck).
+add_test(NAME tangent_step_lost
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tangent_step_lost.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test_work/tangent_step_lost)
+set_tests_properties(tangent_step_lost PROPERTIES LABELS requires_ccx)

@@ -111,6 +111,42 @@ TEST_CASE("Runner detects each failure mode and names job, reason and log", "[fe
   }
 }
 
+TEST_CASE("A job that fails after its required blocks returns them with the reason; otherwise it throws",
+          "[fem][runner]") {
+  // Step 1's block written, then ccx gives up in step 2 (as in a tangent step that cuts back).
+  const std::string body = std::string("printf '") + good_dat +
+                           "' > job.dat\necho ' *ERROR: increment size smaller than minimum'\nexit 201";
+  auto j = job("partial");
+  j.expected.push_back({"displacements", "HUB_ROT", 2.0, 1, 3, false});
+  const auto run = run_ccx(j, fake("partial", body));
+  CHECK_THAT(run.failure, Catch::Contains("did not finish") && Catch::Contains("increment size smaller than minimum") &&
+                              Catch::Contains("partial/stdout.txt"));
+  CHECK(run.dat.find("displacements", "HUB_ROT", 1.0));
+  CHECK_FALSE(run.dat.find("displacements", "HUB_ROT", 2.0));
+  SECTION("every block required: the same job fails") {
+    auto all = job("partial_all");
+    all.expected.push_back({"displacements", "HUB_ROT", 2.0, 1, 3});
+    CHECK_THROWS_WITH(run_ccx(all, fake("partial_all", body)), Catch::Contains("increment size smaller"));
+  }
+  SECTION("a required block missing: it fails") {
+    auto early = job("partial_early");
+    early.expected.front().time = 2.0;  // the required block is the one never written
+    early.expected.push_back({"displacements", "HUB_ROT", 3.0, 1, 3, false});
+    CHECK_THROWS_WITH(run_ccx(early, fake("partial_early", body)), Catch::Contains("increment size smaller"));
+  }
+  SECTION("a crash after the required blocks") {
+    auto crash = job("partial_segv");
+    crash.expected.push_back({"displacements", "HUB_ROT", 2.0, 1, 3, false});
+    const auto r = run_ccx(crash, fake("partial_segv", std::string("printf '") + good_dat + "' > job.dat\nkill -SEGV $$"));
+    CHECK_THAT(r.failure, Catch::Contains("segmentation fault"));
+  }
+  SECTION("all blocks there: success, no failure") {
+    auto ok = job("partial_ok");
+    ok.expected.push_back({"displacements", "HUB_ROT", 1.0, 1, 3, false});
+    CHECK(run_ccx(ok, fake("partial_ok", std::string("printf '") + good_dat + "' > job.dat")).failure.empty());
+  }
+}
+
 TEST_CASE("A missing ccx is a clear error", "[fem][runner]") {
   ::setenv("GEARVAL_CCX", "/nonexistent/ccx", 1);
   CHECK_THROWS_AS(ccx_executable(), gearval::ToolError);
