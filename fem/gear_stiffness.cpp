@@ -362,9 +362,9 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   if (!have_run) throw ToolError(failure);
   const bool tangent = failure.empty();
   if (!tangent)
-    r.warnings.push_back(fmt::format("no tangent stiffness: the {:.2f} T step failed after 0.9 T and T converged; k "
-                                     "is the secant at T ({})",
-                                     1 + s, failure));
+    r.warnings.push_back(fmt::format("no tangent stiffness: the {:.2f} T step failed after {:.2f} T and T "
+                                     "converged; k is the secant at T ({})",
+                                     1 + s, 1 - s, failure));
   r.solve_s = run.wall_s;
   r.max_rss_kb = run.max_rss_kb;
 
