@@ -4,8 +4,9 @@
 # model 0.6.0 campaigns plus dtp_after_entry and dtp_before_exit, solved in session 8 with model
 # 0.7.0). The verdicts are recorded: this test fails (to be updated) the day a study or the GCI
 # analysis moves.
-#   chen2021_c025 (39 of 40 solves: the level-4 solve before P does not converge in its 1.1 T step)
-#   certifies level 1, the default (0.689 %), and level 2 (0.326 %);
+#   chen2021_c025 (40 of 40 solves; its level-4 solve before P lost only its 1.1 T step, and since
+#   session 8 that keeps the secant) certifies level 1, the default (0.982 %, before P), and level 2
+#   (0.326 %);
 #   chen2021 (40 of 40; its STP->DTP switch rows from model 0.7.0, which gives the undercut lip the
 #   tip-corner size) certifies no level: the load-extended sentinel before P (the wheel tip corner
 #   on the pinion flank) changes by -0.18 / -0.17 % per level at L2-L4, so p is forced to 0.5
@@ -28,10 +29,10 @@ expect() {  # expect FILE TEXT
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 analyse "$src/cases/chen2021_c025.toml" "$study" c025
 expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
-expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.689 %"
+expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.982 %"
 expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.326 %"
 if grep -q "warning\|note" "$work/c025.err"; then cat "$work/c025.err"; exit 1; fi  # the default is the coarsest
-echo "chen2021_c025: default fem.level = 1 certified (0.689 %), level 2 too (0.326 %)"
+echo "chen2021_c025: default fem.level = 1 certified (0.982 %), level 2 too (0.326 %)"
 
 study=$src/reports/results/chen2021/convergence_solutions.csv
 analyse "$src/cases/chen2021.toml" "$study" chen2021
