@@ -170,26 +170,31 @@ CcxRun run_ccx(const CcxJob& job_in, const std::string& executable) {
   // with the reason beside it. Otherwise (or when nothing is optional) the job failed.
   const bool some_optional =
       std::any_of(job.expected.begin(), job.expected.end(), [](const ExpectedBlock& e) { return !e.required; });
-  auto failed = [&](const std::string& reason) {
+  // Returns only if the run stands (run.failure set); throws otherwise.
+  auto keep_partial_or_throw = [&](const std::string& reason) {
     if (some_optional && fs::exists(dat)) {
       DatFile d = parse_dat(read_file(dat));
       if (block_problem(d, job.expected, true).empty()) {
         run.dat = std::move(d);
         run.failure = fmt::format("ccx job '{}' did not finish: {} (log: {})", job.name, reason, log.string());
-        return true;
+        return;
       }
     }
     throw fail(reason);
   };
 
-  if (timed_out && failed(fmt::format("timed out after {:.0f} s (killed)", job.timeout_s))) return run;
+  if (timed_out) {
+    keep_partial_or_throw(fmt::format("timed out after {:.0f} s (killed)", job.timeout_s));
+    return run;
+  }
   const std::string stdout_text = slurp(log);
   const std::string error_line = first_line_with(stdout_text, "*ERROR");
   const std::string spooles = first_line_with(slurp(job.dir / "spooles.out"), "error", 1);
   if (WIFSIGNALED(status)) {
     const int sig = WTERMSIG(status);
-    failed(fmt::format("killed by signal {} ({}){}", sig, sig == SIGSEGV ? "segmentation fault" : strsignal(sig),
-                       error_line.empty() ? "" : "; " + error_line));
+    keep_partial_or_throw(fmt::format("killed by signal {} ({}){}", sig,
+                                      sig == SIGSEGV ? "segmentation fault" : strsignal(sig),
+                                      error_line.empty() ? "" : "; " + error_line));
     return run;
   }
   const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -199,16 +204,16 @@ CcxRun run_ccx(const CcxJob& job_in, const std::string& executable) {
     if (!error_line.empty()) why += "; " + error_line;
     if (!spooles.empty()) why += "; spooles.out: " + spooles;
     if (rc == 255 && error_line.empty() && spooles.empty()) why += " (singular system?)";
-    failed(why);
+    keep_partial_or_throw(why);
     return run;
   }
   if (!error_line.empty()) {
-    failed("exit code 0 but stdout has " + error_line);
+    keep_partial_or_throw("exit code 0 but stdout has " + error_line);
     return run;
   }
   if (!fs::exists(dat)) throw fail("no job.dat written");
   run.dat = parse_dat(read_file(dat));
-  if (const std::string problem = block_problem(run.dat, job.expected, false); !problem.empty()) failed(problem);
+  if (const std::string problem = block_problem(run.dat, job.expected, false); !problem.empty()) keep_partial_or_throw(problem);
   return run;
 }
 
