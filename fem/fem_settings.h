@@ -7,6 +7,11 @@ namespace gearval::fem {
 
 enum class Plane { stress, strain };
 enum class ContactFormulation { node_to_surface, surface_to_surface };
+// What the pinion hub is loaded with: the torque T (CLOAD on the rigid hub), or prescribed
+// rotations bracketing the one that gives T, with the torque measured from the wheel-bore
+// reactions (ccx 2.20's surface-to-surface contact makes no contact elements in the first
+// iteration, so a torque-loaded pinion is free and the system singular; fem/README.md).
+enum class LoadControl { automatic, torque, rotation };
 // Which tooth edges carry contact: the involute only, or fillet + involute + tip land (a loaded
 // tip corner near the zone switches slides past the end of an involute-only surface).
 enum class ContactExtent { involute, tooth };
@@ -28,6 +33,7 @@ struct FemSettings {
   bool contact_auto = true;     // formulation from the element order (fem.md §2) ...
   ContactFormulation contact = ContactFormulation::node_to_surface;  // ... or this one
   ContactExtent contact_extent = ContactExtent::tooth;
+  LoadControl load_control = LoadControl::automatic;  // torque for N2S, rotation for S2S
   SlaveChoice slave = SlaveChoice::tip_side;
   // Penalty K = penalty_factor * E / h [Pa/m], h the mean element-edge length on the drive
   // flanks: a stiffness relative to the contact elements' own, so it scales with refinement.

@@ -8,9 +8,11 @@
 #include <map>
 #include <numeric>
 #include <set>
+#include <stdexcept>
 
 #include "analytic/gear_geometry.h"
 #include "fem/ccx_deck.h"
+#include "analytic/mesh_stiffness.h"
 #include "fem/ccx_runner.h"
 #include "harness/case_file.h"
 #include "meshing/gear_pair_mesh.h"
@@ -129,6 +131,33 @@ ContactFormulation contact_formulation(const Case& c) {
   return c.fem.contact_auto ? contact_for_order(quadratic(c.mesh.element)) : c.fem.contact;
 }
 
+LoadControl load_control(const Case& c) {
+  const bool s2s = contact_formulation(c) == ContactFormulation::surface_to_surface;
+  if (c.fem.load_control == LoadControl::torque && s2s)
+    throw InputError(fmt::format(
+        "{}: fem.load_control = \"torque\" with surface-to-surface contact: ccx makes no contact elements in "
+        "the first iteration, so the torque-loaded pinion is free and the system singular (measured); use "
+        "\"rotation\" or \"auto\"",
+        c.source.empty() ? std::string("case") : c.source.string()));
+  if (c.fem.load_control != LoadControl::automatic) return c.fem.load_control;
+  return s2s ? LoadControl::rotation : LoadControl::torque;
+}
+
+// Linear between samples 10 % of the load apart: T(theta) is close to a power law theta^1.09
+// there (k_t / k ~ 1.09), so the chord is off the curve by at most ~n (n - 1) / 8 * 0.1^2 ~ 1e-4.
+double interpolate_rotation(const std::vector<double>& torques, const std::vector<double>& rotations,
+                            double torque) {
+  if (torques.size() != rotations.size() || torques.size() < 2)
+    throw std::invalid_argument("interpolate_rotation: need two or more (torque, rotation) samples");
+  for (std::size_t i = 1; i < torques.size(); ++i)
+    if (torques[i - 1] <= torque && torque <= torques[i] && torques[i] > torques[i - 1]) {
+      const double w = (torque - torques[i - 1]) / (torques[i] - torques[i - 1]);
+      return rotations[i - 1] + w * (rotations[i] - rotations[i - 1]);
+    }
+  throw std::invalid_argument(fmt::format("interpolate_rotation: torque {} N m outside the samples {} ... {} N m",
+                                          torque, torques.front(), torques.back()));
+}
+
 PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   const double T = c.operation.torque;
   const double s = c.fem.tangent_step;
@@ -155,7 +184,6 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   r.zone_theory = analytic::zone_name(pair.zone(model.theta_reduced));
   const double pa = c.gear.pressure_angle;
   const double dx = std::sin(pa), dy = std::cos(pa);  // line-of-action direction d
-  const double F = T / model.pinion_base_radius;       // expected normal load [N]
 
   // 2. Contact pairs, penalty relative to the flank element size.
   DeckSpec spec;
@@ -288,18 +316,46 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     spec.displacement_sets = {"coast_pinion", "coast_wheel"};
   }
 
-  // 4. Deck: wheel bore fixed, pinion bore rigid with the torque on its ROT node.
+  // 4. Deck: wheel bore fixed, pinion bore rigid with the torque (or a rotation) on its ROT node.
+  const bool by_rotation = load_control(c) == LoadControl::rotation;
   spec.fixed_sets = {"wheel_bore"};
-  spec.hub = {"pinion_bore", model.pinion_centre[0], model.pinion_centre[1], 2, false};
-  spec.load_steps = {(1 - s) * T, T, (1 + s) * T};
+  spec.hub = {"pinion_bore", model.pinion_centre[0], model.pinion_centre[1], 2, by_rotation};
   spec.initial_increment = first_increment(c, pair, rq.theta);
   spec.residual_ratio = c.fem.residual_ratio;
   spec.reaction_sets = {"wheel_bore"};
   spec.contact_output = true;
+  const double rb = model.pinion_base_radius;
+  // Rotation control: the bracketing pass has steps at 1 + s (-4 ... 2) times a guess theta_g;
+  // their torques must bracket (1 -/+ s) T, which a guess up to about 25 % too stiff or 5 % too
+  // soft does. The guess is the analytical model's healthy stiffness, its DTP value at the nearer
+  // switch for a load-extended position (the FE carries two pairs there). On the Table 1 pair the
+  // FE is 1.01-1.23 times that (tvms_fem.csv against tvms_analytic.csv); a miss costs one more
+  // solve, from the secant of the first. Seven steps in every pass (the same .dat blocks).
+  std::vector<double> fractions;
+  for (int i = -4; i <= 2; ++i) fractions.push_back(1 + i * s);
+  double theta_guess = 0;
+  if (by_rotation) {
+    const analytic::MeshStiffness analytical(pair, c.stiffness);
+    double at = model.theta_reduced;
+    if (load_extended_candidate(pair, at))
+      at = at - pair.dtp_duration() < pair.mesh_period() - at ? std::nextafter(pair.dtp_duration(), 0.0) : 0.0;
+    theta_guess = T / (analytical.at(at).stiffness * rb * rb);
+  }
+  auto set_steps = [&](double guess) {
+    spec.load_steps.clear();
+    if (by_rotation)
+      for (double f : fractions) spec.load_steps.push_back(f * guess);
+    else
+      spec.load_steps = {(1 - s) * T, T, (1 + s) * T};
+  };
+  set_steps(theta_guess);
   const DeckInfo deck = write_deck(mesh, spec);
   r.nodes = deck.max_node;
   r.elements = static_cast<int>(mesh.elements.size());
 
+  const bool s2s = spec.contact == ContactFormulation::surface_to_surface;
+  const int bore_nodes = static_cast<int>(mesh.node_sets.at("wheel_bore").size());
+  const int steps = static_cast<int>(spec.load_steps.size());
   CcxJob job;
   job.name = rq.name;
   job.dir = rq.dir;
@@ -307,79 +363,163 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   job.threads = c.fem.threads;
   job.timeout_s = c.fem.timeout;
   job.keep_heap = c.fem.ccx_keep_heap;
-  const bool s2s = spec.contact == ContactFormulation::surface_to_surface;
-  const int bore_nodes = static_cast<int>(mesh.node_sets.at("wheel_bore").size());
-  // Steps 1 and 2 give k; step 3 ((1 + s) T) only the tangent, so its blocks are optional: when
-  // only that step fails, the secant stands (seen: chen2021_c025 at level 4 before P, whose
-  // 1.1 T step cut back for 38 min while 0.9 T and T had converged).
-  for (double t : {1.0, 2.0, 3.0}) {
-    const bool required = t < 2.5;
+  // Torque control: steps 1 and 2 give k; step 3 ((1 + s) T) only the tangent, so its blocks are
+  // optional: when only that step fails, the secant stands (seen: chen2021_c025 at level 4 before
+  // P, whose 1.1 T step cut back for 38 min while 0.9 T and T had converged). Rotation control
+  // needs every step to bracket the torques.
+  for (int i = 1; i <= steps; ++i) {
+    const double t = i;
+    const bool required = by_rotation || i < 3;
     job.expected.push_back({"displacements", "HUB_ROT", t, 1, 3, required});
     job.expected.push_back({"total force", "WHEEL_BORE", t, 1, 3, required});
     job.expected.push_back({"forces", "WHEEL_BORE", t, bore_nodes, 3, required});
     job.expected.push_back({"contact stress", "", t, 1, s2s ? 4 : 3, required});
-  }
-  if (!coast_p.empty())
-    for (double t : {2.0, 3.0}) {
-      job.expected.push_back({"displacements", "COAST_PINION", t, static_cast<int>(coast_p.size()), 3, t < 2.5});
-      job.expected.push_back({"displacements", "COAST_WHEEL", t, static_cast<int>(coast_w_nodes.size()), 3, t < 2.5});
+    if (!coast_p.empty() && i >= 2) {
+      job.expected.push_back({"displacements", "COAST_PINION", t, static_cast<int>(coast_p.size()), 3, required});
+      job.expected.push_back({"displacements", "COAST_WHEEL", t, static_cast<int>(coast_w_nodes.size()), 3, required});
     }
-  CcxRun run;
-  bool have_run = false;  // steps 1 and 2 complete
-  std::string failure;    // why the first attempt did not finish all three steps
-  try {
-    run = run_ccx(job);
-    have_run = true;
-    failure = run.failure;
-  } catch (const ToolError& e) {
-    failure = e.what();
   }
-  if (failure.find("too many cutbacks") != std::string::npos) {
-    // Contact chattering near the zone switches ends in "too many cutbacks" at penalty factor 10
-    // for a few positions; a 10x stiffer penalty converges there (measured: chen2021_c025 at
-    // theta = 13.5 deg) and moves k by only 0.2-0.3 % (penalty study, fem/README.md). One retry,
-    // in its own directory, reported as a warning and in penalty_Pa_per_m. It replaces a first
-    // run that lost only its tangent step unless it loses that step too.
+  // One ccx job, with the 10x-penalty retry on "too many cutbacks": contact chattering near the
+  // zone switches ends so at penalty factor 10 for a few positions; a 10x stiffer penalty
+  // converges there (measured: chen2021_c025 at theta = 13.5 deg) and moves k by only 0.2-0.3 %
+  // (penalty study, fem/README.md). The retry runs in its own directory, is reported as a warning
+  // and in penalty_Pa_per_m, and replaces a first run that lost only its tangent step unless it
+  // loses that step too.
+  struct Attempt {
+    CcxRun run;
+    bool have_run = false;  // every required block complete
+    std::string failure;    // why it did not finish all steps
+  };
+  auto attempt = [&](const CcxJob& first) {
+    Attempt a;
+    try {
+      a.run = run_ccx(first);
+      a.have_run = true;
+      a.failure = a.run.failure;
+    } catch (const ToolError& e) {
+      a.failure = e.what();
+    }
+    if (a.failure.find("too many cutbacks") == std::string::npos) return a;
     DeckSpec stiffer = spec;
     stiffer.penalty_stiffness = 10 * r.penalty;
-    CcxJob retry = job;
+    CcxJob retry = first;
     retry.deck = write_deck(mesh, stiffer).text;
-    retry.dir = rq.dir / "retry_penalty_x10";
-    retry.name = rq.name + " (retry, penalty x10)";
+    retry.dir = first.dir / "retry_penalty_x10";
+    retry.name = first.name + " (retry, penalty x10)";
     try {
       CcxRun again = run_ccx(retry);
-      if (again.failure.empty() || !have_run) {
-        run = std::move(again);
-        have_run = true;
+      if (again.failure.empty() || !a.have_run) {
+        r.warnings.push_back(fmt::format("first solve failed ({}); retried with penalty x10", a.failure));
+        a.run = std::move(again);
+        a.have_run = true;
+        a.failure = a.run.failure;
         r.penalty = stiffer.penalty_stiffness;
-        r.warnings.push_back(fmt::format("first solve failed ({}); retried with penalty x10", failure));
-        failure = run.failure;
       }
     } catch (const ToolError&) {
-      if (!have_run) throw;
+      if (!a.have_run) throw;
     }
-  }
-  if (!have_run) throw ToolError(failure);
-  const bool tangent = failure.empty();
-  if (!tangent)
-    r.warnings.push_back(fmt::format("no tangent stiffness: the {:.2f} T step failed after {:.2f} T and T "
-                                     "converged; k is the secant at T ({})",
-                                     1 + s, 1 - s, failure));
-  r.solve_s = run.wall_s;
-  r.max_rss_kb = run.max_rss_kb;
+    return a;
+  };
+  const double penalty_first = r.penalty;
+  Attempt a = attempt(job);
+  if (!a.have_run) throw ToolError(a.failure);
+  r.solve_s = a.run.wall_s;
+  r.max_rss_kb = a.run.max_rss_kb;
 
-  // 5. Stiffness.
-  const double rb = model.pinion_base_radius;
-  auto rot = [&](double t) { return run.dat.find("displacements", "HUB_ROT", t)->values[0][2]; };
-  r.rotation_low = rot(1.0);
-  r.rotation = rot(2.0);
-  r.rotation_high = tangent ? rot(3.0) : std::numeric_limits<double>::quiet_NaN();
+  // Pinion torque of a step: minus the wheel-bore reactions' moment about the pinion centre. The
+  // pinion's moment balance about its own centre makes that moment -T whatever the contact points
+  // and normals (under torque control it is the exact torque-path check).
+  auto hub_torque = [&](const CcxRun& run, double t) {
+    const auto& forces = *run.dat.find("forces", "WHEEL_BORE", t);
+    double mz1 = 0;
+    for (std::size_t i = 0; i < forces.ids.size(); ++i) {
+      const Point p = P(forces.ids[i]);
+      mz1 += (p.x - model.pinion_centre[0]) * forces.values[i][1] - (p.y - model.pinion_centre[1]) * forces.values[i][0];
+    }
+    return -mz1;
+  };
+  auto rot = [&](const CcxRun& run, double t) { return run.dat.find("displacements", "HUB_ROT", t)->values[0][2]; };
+
+  // 5. Stiffness. t_ref: the step "at T" (its reactions and contact forces are checked);
+  //    t_top: the highest load solved (coast flanks).
+  double t_ref = 2.0, t_top = 3.0, T_ref = T;
+  bool tangent = a.failure.empty();
+  if (!by_rotation) {
+    if (!tangent) {
+      r.warnings.push_back(fmt::format("no tangent stiffness: the {:.2f} T step failed after {:.2f} T and T "
+                                       "converged; k is the secant at T ({})",
+                                       1 + s, 1 - s, a.failure));
+      t_top = 2.0;
+    }
+    r.rotation_low = rot(a.run, 1.0);
+    r.rotation = rot(a.run, 2.0);
+    r.rotation_high = tangent ? rot(a.run, 3.0) : std::numeric_limits<double>::quiet_NaN();
+  } else {
+    // Two passes at least. A bracketing pass (steps at fractions of the guess) finds where
+    // (1 - s) T, T and (1 + s) T lie; a centred pass then puts steps at those rotations (and
+    // two more on either side), and k and k_t come from its samples. T(theta) is not smooth enough to
+    // interpolate over a whole bracket step: each slave node coming into contact adds stiffness,
+    // and across one 10 % step the chord missed the torque-controlled k by 0.07 % (chen2021_c025,
+    // level 0, STP middle). Steps 2 % apart failed there: a node at the edge of contact flipped in
+    // and out ("too many cutbacks"). A bracketing pass that misses is repeated from the secant
+    // nearest T.
+    bool centred = false;
+    std::vector<double> th, tq;
+    for (int pass = 1;; ++pass) {
+      th.clear();
+      tq.clear();
+      for (int i = 1; i <= steps; ++i) th.push_back(rot(a.run, i)), tq.push_back(hub_torque(a.run, i));
+      const bool bracketed = tq.front() <= (1 - s) * T && tq.back() >= (1 + s) * T;
+      if (bracketed && centred) break;
+      std::size_t near = 0;
+      for (std::size_t i = 1; i < tq.size(); ++i)
+        if (std::abs(tq[i] - T) < std::abs(tq[near] - T)) near = i;
+      if (pass == 4 || !(tq[near] > 0 && th[near] > 0))
+        throw ToolError(fmt::format(
+            "ccx job '{}': the prescribed rotations {:.4e} ... {:.4e} rad gave torques {:.4g} ... {:.4g} N m, which "
+            "do not bracket {:.4g} ... {:.4g} N m after {} solves (log: {})",
+            rq.name, th.front(), th.back(), tq.front(), tq.back(), (1 - s) * T, (1 + s) * T, pass,
+            (a.run.dir / "stdout.txt").string()));
+      centred = bracketed;
+      if (centred) {
+        const double lo = interpolate_rotation(tq, th, (1 - s) * T), mid = interpolate_rotation(tq, th, T),
+                     hi = interpolate_rotation(tq, th, (1 + s) * T);
+        spec.load_steps = {lo * (1 - 2 * s), lo * (1 - s), lo, mid, hi, hi * (1 + s), hi * (1 + 2 * s)};
+      } else {
+        set_steps(th[near] * T / tq[near]);
+      }
+      CcxJob again = job;
+      again.deck = write_deck(mesh, spec).text;
+      again.dir = rq.dir / fmt::format("rotation_pass_{}", pass + 1);
+      again.name = fmt::format("{} (rotation pass {})", rq.name, pass + 1);
+      r.penalty = penalty_first;
+      a = attempt(again);
+      if (!a.have_run) throw ToolError(a.failure);
+      r.solve_s += a.run.wall_s;
+      r.max_rss_kb = std::max(r.max_rss_kb, a.run.max_rss_kb);
+    }
+    bool monotone = true;
+    for (std::size_t i = 1; i < tq.size(); ++i) monotone = monotone && th[i] > th[i - 1] && tq[i] > tq[i - 1];
+    if (!monotone)
+      r.check_failures.push_back(fmt::format("load steps inconsistent: torques {} N m at rotations {} rad",
+                                             fmt::join(tq, " / "), fmt::join(th, " / ")));
+    r.rotation_low = interpolate_rotation(tq, th, (1 - s) * T);
+    r.rotation = interpolate_rotation(tq, th, T);
+    r.rotation_high = interpolate_rotation(tq, th, (1 + s) * T);
+    std::size_t near = 0;
+    for (std::size_t i = 1; i < tq.size(); ++i)
+      if (std::abs(tq[i] - T) < std::abs(tq[near] - T)) near = i;
+    t_ref = static_cast<double>(near + 1);
+    T_ref = tq[near];
+    t_top = static_cast<double>(steps);
+    tangent = true;
+  }
   if (!(r.rotation > 0))
     throw ToolError(fmt::format("ccx job '{}': non-positive pinion rotation {} rad (log: {})", rq.name, r.rotation,
                                 (rq.dir / "stdout.txt").string()));
   r.k_secant = T / (rb * rb * r.rotation);
   r.k_tangent = tangent ? 2 * s * T / (rb * rb * (r.rotation_high - r.rotation_low))
-                       : std::numeric_limits<double>::quiet_NaN();
+                        : std::numeric_limits<double>::quiet_NaN();
   // Solver health: a contact solve can end a step on a wrong contact state without an error
   // (seen: theta(0.9 T) = 1.9 theta(T) after 10 iterations). The rotation must grow with the load
   // and the secant stiffness at (1 - s) T must be close to the one at T.
@@ -389,32 +529,36 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     r.check_failures.push_back(fmt::format(
         "load steps inconsistent: theta1 = {:.6e} / {:.6e} / {:.6e} rad at {:.2f} / 1 / {:.2f} T", r.rotation_low,
         r.rotation, r.rotation_high, 1 - s, 1 + s));
+  const CcxRun& run = a.run;
+  const double F_ref = T_ref / rb;  // normal load of the step at T [N]
 
   // 6. Checks: wheel-bore reaction along the line of action, magnitude T / r_b1.
-  const auto& tot = run.dat.find("total force", "WHEEL_BORE", 2.0)->values[0];
+  const auto& tot = run.dat.find("total force", "WHEEL_BORE", t_ref)->values[0];
   // The bore reaction balances the contact forces on the wheel: its component along -d must be
   // T / r_b1 (pinion moment balance with involute normals along d). Its direction deviates where
   // a tip corner carries load off the line of action (extended contact near the switches): that
   // angle is reported, and only warned about.
-  r.reaction_error = (-tot[0] * dx - tot[1] * dy) / F - 1;
+  r.reaction_error = (-tot[0] * dx - tot[1] * dy) / F_ref - 1;
   r.reaction_angle = angle_between(-tot[0], -tot[1], dx, dy);
   {
-    const auto& forces = *run.dat.find("forces", "WHEEL_BORE", 2.0);
-    double mz = 0, mz1 = 0;
+    const auto& forces = *run.dat.find("forces", "WHEEL_BORE", t_ref);
+    double mz = 0;
     for (std::size_t i = 0; i < forces.ids.size(); ++i) {
       const Point p = P(forces.ids[i]);
       mz += (p.x - model.wheel_centre[0]) * forces.values[i][1] - (p.y - model.wheel_centre[1]) * forces.values[i][0];
-      mz1 += (p.x - model.pinion_centre[0]) * forces.values[i][1] - (p.y - model.pinion_centre[1]) * forces.values[i][0];
     }
-    r.moment_error = mz / (T * model.wheel_base_radius / rb) - 1;
-    // Exact whatever the contact points and normals: the pinion's moment balance about its own
-    // centre makes the contact forces' moment about C1 equal T, so the wheel-bore reactions'
-    // moment about C1 is -T. Tests the whole torque path (no leak through a spurious support).
-    r.torque_balance_error = -mz1 / T - 1;
+    r.moment_error = mz / (T_ref * model.wheel_base_radius / rb) - 1;
   }
-  if (std::abs(r.torque_balance_error) > reaction_tolerance)
-    r.check_failures.push_back(
-        fmt::format("wheel-bore moment about the pinion centre {:+.3f} % off -T", 100 * r.torque_balance_error));
+  // Under torque control the wheel-bore moment about C1 must be -T (hub_torque): it tests the whole
+  // torque path (no leak through a spurious support). Under rotation control it *is* the torque.
+  if (by_rotation) {
+    r.torque_balance_error = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    r.torque_balance_error = hub_torque(run, 2.0) / T - 1;
+    if (std::abs(r.torque_balance_error) > reaction_tolerance)
+      r.check_failures.push_back(
+          fmt::format("wheel-bore moment about the pinion centre {:+.3f} % off -T", 100 * r.torque_balance_error));
+  }
   if (r.reaction_angle > 2 * reaction_tolerance)
     r.warnings.push_back(fmt::format("wheel-bore reaction {:.2e} rad off the line of action", r.reaction_angle));
   if (r.max_initial_gap > gap_tolerance)
@@ -426,7 +570,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   if (!coast_p.empty()) {
     std::map<int, Point> u;
     for (const char* set : {"COAST_PINION", "COAST_WHEEL"}) {
-      const auto& b = *run.dat.find("displacements", set, tangent ? 3.0 : 2.0);
+      const auto& b = *run.dat.find("displacements", set, t_top);
       for (std::size_t i = 0; i < b.ids.size(); ++i) u[b.ids[i]] = {b.values[i][0], b.values[i][1]};
     }
     r.coast_gap_loaded = coast_gap(u);
@@ -439,7 +583,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   }
 
   // 7. Which pairs carry load at T: slave-side pressures times tributary lengths times b.
-  const DatBlock& cs = *run.dat.find("contact stress", "", 2.0);
+  const DatBlock& cs = *run.dat.find("contact stress", "", t_ref);
   if (s2s) {
     // (element, face, press, ...) per slave integration point: element mean times edge length.
     std::map<int, std::pair<double, int>> acc;
@@ -481,8 +625,8 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     }
   }
   for (const auto& p : r.pairs)
-    if (p.force > loaded_fraction * F) ++r.loaded_pairs;
-  const bool off_path = loaded_contact_off_involutes(r.pairs, F);
+    if (p.force > loaded_fraction * F_ref) ++r.loaded_pairs;
+  const bool off_path = loaded_contact_off_involutes(r.pairs, F_ref);
   // T / r_b1 along the line of action holds only while every contact lies on it. A loaded tip
   // corner beyond the kinematic path pushes along the other flank's normal there, which is off
   // the line of action, so the reaction differs (measured up to 1.3 %); so does a kinematic

@@ -93,6 +93,13 @@ PositionResult solve_position(const Case& c, const PositionRequest& request);
 
 // Contact formulation actually used for a case (auto -> by element order).
 ContactFormulation contact_formulation(const Case& c);
+// Hub load control actually used (auto -> torque for node-to-surface, rotation for
+// surface-to-surface contact). InputError for torque with surface-to-surface contact.
+LoadControl load_control(const Case& c);
+// Rotation-controlled solve: the pinion rotation at `torque`, linear between the two samples
+// (torque ascending with rotation) that bracket it. Throws std::invalid_argument outside them.
+double interpolate_rotation(const std::vector<double>& torques, const std::vector<double>& rotations,
+                            double torque);
 
 // Positions of one mesh period for a sweep of n positions [rad]: a uniform grid of n - 4 points
 // plus points switch_offset_fraction of a period inside and outside both zone switches (n < 5:

@@ -261,6 +261,15 @@ std::vector<CaseKey> build_schema() {
                          c.fem.contact = v == "surface_to_surface" ? ContactFormulation::surface_to_surface
                                                                    : ContactFormulation::node_to_surface;
                        }));
+    s.push_back(choice("fem.load_control", "auto",
+                       "pinion hub load: auto (torque for node_to_surface, rotation for surface_to_surface "
+                       "contact), torque T, or rotation (prescribed rotations bracketing T; torque from the "
+                       "wheel-bore reactions)",
+                       {"auto", "torque", "rotation"}, [](Case& c, const std::string& v) {
+                         c.fem.load_control = v == "torque"     ? fem::LoadControl::torque
+                                              : v == "rotation" ? fem::LoadControl::rotation
+                                                                : fem::LoadControl::automatic;
+                       }));
     s.push_back(choice("fem.contact_extent", "tooth",
                        "edges that carry contact: tooth (drive-side fillet + involute + tip land) or "
                        "involute only",

@@ -426,8 +426,10 @@ void run_fem(const FemOptions& o) {
   const std::string levels_text =
       o.convergence ? fmt::format("levels {}", fmt::join(study_levels, ",")) : fmt::format("level {}", level);
   std::cout << fmt::format(
-      "gearval fem {}: plane {}, contact {}, penalty {} E/h, {}, T = {} N m, {} job(s), {} thread(s) each\n",
-      c.name, fem::plane_name(c.fem.plane), fem::contact_name(fem::contact_formulation(c)), c.fem.penalty_factor,
+      "gearval fem {}: plane {}, contact {} ({} control), penalty {} E/h, {}, T = {} N m, {} job(s), {} thread(s) "
+      "each\n",
+      c.name, fem::plane_name(c.fem.plane), fem::contact_name(fem::contact_formulation(c)),
+      fem::load_control(c) == fem::LoadControl::rotation ? "rotation" : "torque", c.fem.penalty_factor,
       levels_text, c.operation.torque, o.jobs, c.fem.threads);
   if (o.convergence) return convergence(c, o, study_levels, out);
 

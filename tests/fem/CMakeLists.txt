@@ -21,3 +21,9 @@ add_test(NAME tangent_step_lost
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tangent_step_lost.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/test_work/tangent_step_lost)
 set_tests_properties(tangent_step_lost PROPERTIES LABELS requires_ccx)
+# Rotation control = torque control for node-to-surface contact; surface-to-surface contact
+# solves under rotation control; torque + surface-to-surface is refused (real ccx).
+add_test(NAME load_control
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/load_control.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test_work/load_control ${GEARVAL_PYTHON})
+set_tests_properties(load_control PROPERTIES LABELS requires_ccx)

@@ -183,3 +183,48 @@ TEST_CASE("a small first load increment only at the load-extended positions", "[
   for (double th : {0.0, 0.02 * P, td - 0.02 * P, td, 0.5 * (td + P), td + 0.1 * P, P - 0.1 * P})
     CHECK(first_increment(c, pair, th) == 0.5);
 }
+
+TEST_CASE("load control: auto is torque for node-to-surface, rotation for surface-to-surface", "[fem]") {
+  Case c;  // quad4, contact auto -> node-to-surface
+  CHECK(load_control(c) == LoadControl::torque);
+  c.mesh.element = meshing::ElementType::quad8;  // auto -> surface-to-surface
+  CHECK(load_control(c) == LoadControl::rotation);
+  c.mesh.element = meshing::ElementType::quad4;
+  c.fem.contact_auto = false;
+  c.fem.contact = ContactFormulation::surface_to_surface;
+  CHECK(load_control(c) == LoadControl::rotation);
+  c.fem.load_control = LoadControl::rotation;
+  CHECK(load_control(c) == LoadControl::rotation);
+  // Torque with surface-to-surface contact is singular in ccx (measured): refused up front, with
+  // the case file and the key in the message.
+  c.fem.load_control = LoadControl::torque;
+  c.source = "cases/x.toml";
+  try {
+    load_control(c);
+    FAIL("torque + surface_to_surface accepted");
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    CHECK(m.find("cases/x.toml") != std::string::npos);
+    CHECK(m.find("fem.load_control") != std::string::npos);
+    CHECK(m.find("\"rotation\"") != std::string::npos);
+  }
+  c.fem.contact = ContactFormulation::node_to_surface;
+  CHECK(load_control(c) == LoadControl::torque);
+  c.fem.load_control = LoadControl::rotation;  // allowed: the consistency test solves N2S both ways
+  CHECK(load_control(c) == LoadControl::rotation);
+}
+
+TEST_CASE("rotation control: the rotation at a torque comes from the two samples that bracket it", "[fem]") {
+  const std::vector<double> T = {100, 200, 300, 400}, th = {1.0, 1.9, 2.7, 3.4};
+  CHECK(interpolate_rotation(T, th, 100) == Approx(1.0));
+  CHECK(interpolate_rotation(T, th, 250) == Approx(2.3));
+  CHECK(interpolate_rotation(T, th, 302) == Approx(2.714));
+  CHECK(interpolate_rotation(T, th, 400) == Approx(3.4));
+  CHECK_THROWS_AS(interpolate_rotation(T, th, 99.9), std::invalid_argument);
+  CHECK_THROWS_AS(interpolate_rotation(T, th, 400.1), std::invalid_argument);
+  CHECK_THROWS_AS(interpolate_rotation({100}, {1.0}, 100), std::invalid_argument);
+  // A falling segment (a step that ended on a wrong contact state) is skipped, not used.
+  const std::vector<double> T2 = {100, 300, 250, 400}, th2 = {1.0, 2.0, 3.0, 4.0};
+  CHECK(interpolate_rotation(T2, th2, 275) == Approx(1.875));
+  CHECK(interpolate_rotation(T2, th2, 350) == Approx(3.0 + 100.0 / 150.0));
+}

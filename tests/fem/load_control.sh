@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Rotation control against torque control, with real ccx (chen2021_c025, level 0):
+# - node-to-surface contact solved both ways gives the same k (the rotation-controlled solve
+#   brackets T and interpolates; measured 0.02 % apart at chen2021's sentinel before P);
+# - surface-to-surface contact (which torque control cannot solve: singular) solves under
+#   fem.load_control = auto and lands within the formulations' measured spread of the
+#   node-to-surface k (+0.04 / +0.20 % at chen2021's STP / DTP middles, level 1);
+# - torque control with surface-to-surface contact is refused before any solve (exit 2).
+set -euo pipefail
+gearval=$1 src=$2 work=$3 py=${4:-python3}
+rm -rf "$work" && mkdir -p "$work"
+base=$src/cases/chen2021_c025.toml
+variant() {  # variant NAME [fem] LINES...
+  local f=$work/$1.toml; shift
+  { cat "$base"; printf '\n[fem]\n'; printf '%s\n' "$@"; } > "$f"
+  echo "$f"
+}
+thetas=0.10805,0.30440  # DTP and STP middles
+fem() { "$gearval" fem "$1" --theta $thetas --level 0 --cycles 0 -j 2 --out "$2" > "$2.log" 2>&1 || { cat "$2.log"; exit 1; }; }
+fem "$base" "$work/torque"
+fem "$(variant n2s_rotation 'load_control = "rotation"')" "$work/n2s_rotation"
+fem "$(variant s2s 'contact = "surface_to_surface"')" "$work/s2s"
+grep -q "contact surface_to_surface (rotation control)" "$work/s2s.log"
+grep -q "contact node_to_surface (torque control)" "$work/torque.log"
+
+# Compare column COL of two tvms_fem.csv row by row: |a/b - 1| <= TOL.
+compare() {
+  "$py" - "$1" "$2" "$3" "$4" <<'PY'
+import csv, sys
+a, b, col, tol = sys.argv[1], sys.argv[2], sys.argv[3], float(sys.argv[4])
+ra, rb = list(csv.DictReader(open(a))), list(csv.DictReader(open(b)))
+assert len(ra) == len(rb) == 2, (len(ra), len(rb))
+for x, y in zip(ra, rb):
+    assert x["theta_rad"] == y["theta_rad"]
+    d = float(x[col]) / float(y[col]) - 1
+    print(f"{col} theta {x['theta_rad']}: {float(x[col]):.6e} vs {float(y[col]):.6e} ({100*d:+.3f} %)")
+    if abs(d) > tol:
+        sys.exit(f"{col} off by {100*d:+.3f} % > {100*tol} %")
+    assert x["checks"] == "ok", x["checks"]
+    assert x["zone_fe"] == y["zone_fe"]
+PY
+}
+compare "$work/n2s_rotation/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 5e-4
+compare "$work/n2s_rotation/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_tangent_N_per_m 5e-3
+compare "$work/s2s/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 5e-3
+# Under rotation control the wheel-bore moment is the torque, so it is not reported as a check.
+awk -F, 'NR==1{for(i=1;i<=NF;i++) if ($i=="torque_balance_error") c=i} NR>1 && $c!="nan"{exit 1}' \
+  "$work/s2s/tvms_fem.csv"
+
+set +e
+"$gearval" fem "$(variant s2s_torque 'contact = "surface_to_surface"' 'load_control = "torque"')" --theta 0.1 \
+  --level 0 --cycles 0 --out "$work/refused" > "$work/refused.log" 2>&1
+rc=$?
+set -e
+[[ $rc -eq 2 ]] || { echo "torque + surface_to_surface: exit $rc"; cat "$work/refused.log"; exit 1; }
+grep -q "s2s_torque.toml: fem.load_control = \"torque\" with surface-to-surface contact" "$work/refused.log" ||
+  { cat "$work/refused.log"; exit 1; }
+[[ ! -e "$work/refused/tvms_fem.csv" ]]
+echo "load control: rotation = torque for node-to-surface; surface-to-surface solves under rotation control"
