@@ -143,8 +143,9 @@ LoadControl load_control(const Case& c) {
   return s2s ? LoadControl::rotation : LoadControl::torque;
 }
 
-// Linear between samples 10 % of the load apart: T(theta) is close to a power law theta^1.09
-// there (k_t / k ~ 1.09), so the chord is off the curve by at most ~n (n - 1) / 8 * 0.1^2 ~ 1e-4.
+// Linear between two samples. The chord across a 10 % step missed by 0.07 % (T(theta) has a kink
+// wherever a slave node comes into contact), so the solve interpolates only from a pass whose
+// samples sit next to the targets (solve_position, "centred pass").
 double interpolate_rotation(const std::vector<double>& torques, const std::vector<double>& rotations,
                             double torque) {
   if (torques.size() != rotations.size() || torques.size() < 2)
