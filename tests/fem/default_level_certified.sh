@@ -12,7 +12,8 @@
 #   on the pinion flank) changes by -0.18 / -0.17 % per level at L2-L4, so p is forced to 0.5
 #   (1.98 % at L1, 1.59 % at L2); the other seven are <= 0.88 % at L1 and <= 0.41 % at L2;
 #   the model 0.5.0 study with a 0.25 mm tip edge round (tip_round_025/, six sentinels) certifies
-#   no level.
+#   no level;
+#   chen2021 with surface-to-surface contact (s2s_study/, session 9) certifies level 1.
 # Also checks the warning for an uncertified level and the note for a finer one. The rows' theta
 # must be where study_sentinels puts each sentinel (re-analysis rejects a row 1e-9 rad off), so
 # this also checks that the two DTP-side near-switch sentinels sit on the sweep's positions.
@@ -60,6 +61,17 @@ grep -v extended_dtp_after_switch "$study" > "$work/round_five.csv"
   > "$work/round5.log" 2>&1
 grep -q "level 2: largest GCI over 5 of 8 sentinels = 0.854 %" "$work/round5.log" || { cat "$work/round5.log"; exit 1; }
 echo "chen2021_c025, tip round 0.25 mm: recorded verdict holds (no level; 2.05 % at L2 after theta_d)"
+
+# The same chen2021 study with surface-to-surface contact (session 9, s2s_study/: levels 0-3 in one
+# run, level 4 appended at some sentinels): level 1 certified, the sentinel before P levelled off.
+study=$src/reports/results/chen2021/s2s_study/convergence_solutions.csv
+{ cat "$src/cases/chen2021.toml"; printf '\n[fem]\ncontact = "surface_to_surface"\n'; } > "$work/s2s.toml"
+analyse "$work/s2s.toml" "$study" s2s
+expect "$work/s2s.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/s2s.log" "level 1: largest GCI over 8 of 8 sentinels = 0.855 %"
+expect "$work/s2s.log" "level 2: largest GCI over 8 of 8 sentinels = 0.398 %"
+expect "$work/s2s.log" "extended_dtp_before_switch L4/3/2: k = 2.18803e+08 / 2.18848e+08 / 2.18983e+08 N/m, p = 3.21"
+echo "chen2021, surface-to-surface contact: level 1 certified (0.855 %)"
 
 # A level below the certified one is flagged with the level to use; a finer one gets a note.
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
