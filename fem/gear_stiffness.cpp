@@ -139,8 +139,16 @@ LoadControl load_control(const Case& c) {
         "the first iteration, so the torque-loaded pinion is free and the system singular (measured); use "
         "\"rotation\" or \"auto\"",
         c.source.empty() ? std::string("case") : c.source.string()));
-  if (c.fem.load_control != LoadControl::automatic) return c.fem.load_control;
-  return s2s ? LoadControl::rotation : LoadControl::torque;
+  const LoadControl lc = c.fem.load_control != LoadControl::automatic ? c.fem.load_control
+                        : s2s                                         ? LoadControl::rotation
+                                                                      : LoadControl::torque;
+  // The bracketing pass steps at 1 + s (-4 ... 2) times the guess (solve_position): s > 0.2 would
+  // put its first steps at or below zero rotation.
+  if (lc == LoadControl::rotation && c.fem.tangent_step > 0.2)
+    throw InputError(fmt::format("{}: fem.tangent_step = {}: rotation control (fem.load_control) needs at most 0.2, "
+                                 "its bracketing steps lie at 1 + s (-4 ... 2) times the guessed rotation",
+                                 c.source.empty() ? std::string("case") : c.source.string(), c.fem.tangent_step));
+  return lc;
 }
 
 // Linear between two samples. The chord across a 10 % step missed by 0.07 % (T(theta) has a kink

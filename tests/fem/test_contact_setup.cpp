@@ -212,6 +212,13 @@ TEST_CASE("load control: auto is torque for node-to-surface, rotation for surfac
   CHECK(load_control(c) == LoadControl::torque);
   c.fem.load_control = LoadControl::rotation;  // allowed: the consistency test solves N2S both ways
   CHECK(load_control(c) == LoadControl::rotation);
+  // Rotation control's bracketing steps are 1 + s (-4 ... 2) times the guess: s above 0.2 is refused.
+  c.fem.tangent_step = 0.2;
+  CHECK(load_control(c) == LoadControl::rotation);
+  c.fem.tangent_step = 0.25;
+  CHECK_THROWS_AS(load_control(c), InputError);
+  c.fem.load_control = LoadControl::torque;
+  CHECK(load_control(c) == LoadControl::torque);  // torque control takes any tangent step
 }
 
 TEST_CASE("rotation control: the rotation at a torque comes from the two samples that bracket it", "[fem]") {
