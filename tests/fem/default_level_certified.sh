@@ -63,13 +63,15 @@ grep -q "level 2: largest GCI over 5 of 8 sentinels = 0.854 %" "$work/round5.log
 echo "chen2021_c025, tip round 0.25 mm: recorded verdict holds (no level; 2.05 % at L2 after theta_d)"
 
 # The same chen2021 study with surface-to-surface contact (session 9, s2s_study/: levels 0-3 in one
-# run, level 4 appended at some sentinels): level 1 certified, the sentinel before P levelled off.
+# run, level 4 solved apart and appended: 40 of 40): level 1 certified (0.855 %), the sentinel
+# before P levelled off.
 study=$src/reports/results/chen2021/s2s_study/convergence_solutions.csv
 { cat "$src/cases/chen2021.toml"; printf '\n[fem]\ncontact = "surface_to_surface"\n'; } > "$work/s2s.toml"
 analyse "$work/s2s.toml" "$study" s2s
 expect "$work/s2s.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
 expect "$work/s2s.log" "level 1: largest GCI over 8 of 8 sentinels = 0.855 %"
 expect "$work/s2s.log" "level 2: largest GCI over 8 of 8 sentinels = 0.398 %"
+expect "$work/s2s.log" "level 4: largest GCI over 8 of 8 sentinels = 0.124 %"
 expect "$work/s2s.log" "extended_dtp_before_switch L4/3/2: k = 2.18803e+08 / 2.18848e+08 / 2.18983e+08 N/m, p = 3.21"
 echo "chen2021, surface-to-surface contact: level 1 certified (0.855 %)"
 
