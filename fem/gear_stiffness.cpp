@@ -132,13 +132,14 @@ ContactFormulation contact_formulation(const Case& c) {
 }
 
 LoadControl load_control(const Case& c) {
+  const std::string at = c.source.empty() ? std::string("case") : c.source.string();
   const bool s2s = contact_formulation(c) == ContactFormulation::surface_to_surface;
   if (c.fem.load_control == LoadControl::torque && s2s)
     throw InputError(fmt::format(
         "{}: fem.load_control = \"torque\" with surface-to-surface contact: ccx makes no contact elements in "
         "the first iteration, so the torque-loaded pinion is free and the system singular (measured); use "
         "\"rotation\" or \"auto\"",
-        c.source.empty() ? std::string("case") : c.source.string()));
+        at));
   const LoadControl lc = c.fem.load_control != LoadControl::automatic ? c.fem.load_control
                         : s2s                                         ? LoadControl::rotation
                                                                       : LoadControl::torque;
@@ -147,7 +148,7 @@ LoadControl load_control(const Case& c) {
   if (lc == LoadControl::rotation && c.fem.tangent_step > 0.2)
     throw InputError(fmt::format("{}: fem.tangent_step = {}: rotation control (fem.load_control) needs at most 0.2, "
                                  "its bracketing steps lie at 1 + s (-4 ... 2) times the guessed rotation",
-                                 c.source.empty() ? std::string("case") : c.source.string(), c.fem.tangent_step));
+                                 at, c.fem.tangent_step));
   return lc;
 }
 
@@ -474,15 +475,19 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     // nearest T.
     bool centred = false;
     std::vector<double> th, tq;
+    auto nearest_to_T = [&](const std::vector<double>& torques) {  // index of the step nearest T
+      std::size_t n = 0;
+      for (std::size_t i = 1; i < torques.size(); ++i)
+        if (std::abs(torques[i] - T) < std::abs(torques[n] - T)) n = i;
+      return n;
+    };
     for (int pass = 1;; ++pass) {
       th.clear();
       tq.clear();
       for (int i = 1; i <= steps; ++i) th.push_back(rot(a.run, i)), tq.push_back(hub_torque(a.run, i));
       const bool bracketed = tq.front() <= (1 - s) * T && tq.back() >= (1 + s) * T;
       if (bracketed && centred) break;
-      std::size_t near = 0;
-      for (std::size_t i = 1; i < tq.size(); ++i)
-        if (std::abs(tq[i] - T) < std::abs(tq[near] - T)) near = i;
+      const std::size_t near = nearest_to_T(tq);
       if (pass == 4 || !(tq[near] > 0 && th[near] > 0))
         throw ToolError(fmt::format(
             "ccx job '{}': the prescribed rotations {:.4e} ... {:.4e} rad gave torques {:.4g} ... {:.4g} N m, which "
@@ -515,9 +520,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     r.rotation_low = interpolate_rotation(tq, th, (1 - s) * T);
     r.rotation = interpolate_rotation(tq, th, T);
     r.rotation_high = interpolate_rotation(tq, th, (1 + s) * T);
-    std::size_t near = 0;
-    for (std::size_t i = 1; i < tq.size(); ++i)
-      if (std::abs(tq[i] - T) < std::abs(tq[near] - T)) near = i;
+    const std::size_t near = nearest_to_T(tq);
     t_ref = static_cast<double>(near + 1);
     T_ref = tq[near];
     t_top = static_cast<double>(steps);
