@@ -30,8 +30,11 @@ enum class GciReference {
 
 struct FemSettings {
   Plane plane = Plane::stress;  // plane stress with thickness b (most TVMS papers), or strain
-  bool contact_auto = true;     // formulation from the element order (fem.md §2) ...
-  ContactFormulation contact = ContactFormulation::node_to_surface;  // ... or this one
+  // Surface-to-surface by default: with node-to-surface a sharp tip corner bearing on the other
+  // flank (chen2021, load-extended DTP before P) drifts by -0.17 % per level and no level up to 4
+  // certifies; S2S levels off there (fem/README.md, "Contact formulation").
+  bool contact_auto = false;  // true: formulation from the element order (fem.md §2) ...
+  ContactFormulation contact = ContactFormulation::surface_to_surface;  // ... else this one
   ContactExtent contact_extent = ContactExtent::tooth;
   LoadControl load_control = LoadControl::automatic;  // torque for N2S, rotation for S2S
   SlaveChoice slave = SlaveChoice::tip_side;
@@ -39,8 +42,8 @@ struct FemSettings {
   // flanks: a stiffness relative to the contact elements' own, so it scales with refinement.
   double penalty_factor = 10.0;
   int level = 1;          // mesh level of FE solves (overrides mesh.level): the coarsest the GCI
-                          // study certifies at <= 1 % for c* = 0.25; none is for chen2021
-                          // (fem/README.md, "Default level")
+                          // study certifies at <= 1 % for both Table 1 readings (fem/README.md,
+                          // "Default level")
   int positions = 24;     // positions per mesh period (sweep default)
   std::vector<double> cycles = {0.0, 2.25e5};  // wear states a campaign solves (Table 2's)
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)

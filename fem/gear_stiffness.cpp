@@ -399,6 +399,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     CcxRun run;
     bool have_run = false;  // every required block complete
     std::string failure;    // why it did not finish all steps
+    std::string retried;    // the retry's warning, reported only for the run k comes from
   };
   auto attempt = [&](const CcxJob& first) {
     Attempt a;
@@ -419,7 +420,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     try {
       CcxRun again = run_ccx(retry);
       if (again.failure.empty() || !a.have_run) {
-        r.warnings.push_back(fmt::format("first solve failed ({}); retried with penalty x10", a.failure));
+        a.retried = fmt::format("first solve failed ({}); retried with penalty x10", a.failure);
         a.run = std::move(again);
         a.have_run = true;
         a.failure = a.run.failure;
@@ -432,6 +433,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   };
   const double penalty_first = r.penalty;
   Attempt a = attempt(job);
+  if (!by_rotation && !a.retried.empty()) r.warnings.push_back(a.retried);
   if (!a.have_run) throw ToolError(a.failure);
   r.solve_s = a.run.wall_s;
   r.max_rss_kb = a.run.max_rss_kb;
@@ -512,6 +514,8 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       r.solve_s += a.run.wall_s;
       r.max_rss_kb = std::max(r.max_rss_kb, a.run.max_rss_kb);
     }
+    // k comes from the last pass alone: a retry that only an earlier pass needed is not reported.
+    if (!a.retried.empty()) r.warnings.push_back(a.retried);
     bool monotone = true;
     for (std::size_t i = 1; i < tq.size(); ++i) monotone = monotone && th[i] > th[i - 1] && tq[i] > tq[i - 1];
     if (!monotone)

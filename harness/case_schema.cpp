@@ -253,9 +253,10 @@ std::vector<CaseKey> build_schema() {
                        {"stress", "strain"}, [](Case& c, const std::string& v) {
                          c.fem.plane = v == "stress" ? Plane::stress : Plane::strain;
                        }));
-    s.push_back(choice("fem.contact", "auto",
-                       "contact formulation: auto (node_to_surface for linear, surface_to_surface for "
-                       "quadratic elements) or forced",
+    s.push_back(choice("fem.contact", "surface_to_surface",
+                       "contact formulation: surface_to_surface (converges at sharp tip corners; needs "
+                       "rotation control), node_to_surface, or auto (node_to_surface for linear, "
+                       "surface_to_surface for quadratic elements)",
                        {"auto", "node_to_surface", "surface_to_surface"}, [](Case& c, const std::string& v) {
                          c.fem.contact_auto = v == "auto";
                          c.fem.contact = v == "surface_to_surface" ? ContactFormulation::surface_to_surface

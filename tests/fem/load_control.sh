@@ -2,8 +2,8 @@
 # Rotation control against torque control, with real ccx (chen2021_c025, level 0):
 # - node-to-surface contact solved both ways gives the same k (the rotation-controlled solve
 #   brackets T and interpolates; measured 0.02 % apart at chen2021's sentinel before P);
-# - surface-to-surface contact (which torque control cannot solve: singular) solves under
-#   fem.load_control = auto and lands within the formulations' measured spread of the
+# - surface-to-surface contact (the default; torque control cannot solve it: singular) solves
+#   under fem.load_control = auto and lands within the formulations' measured spread of the
 #   node-to-surface k (+0.04 / +0.20 % at chen2021's STP / DTP middles, level 1);
 # - torque control with surface-to-surface contact is refused before any solve (exit 2).
 set -euo pipefail
@@ -17,9 +17,9 @@ variant() {  # variant NAME [fem] LINES...
 }
 thetas=0.10805,0.30440  # DTP and STP middles
 fem() { "$gearval" fem "$1" --theta $thetas --level 0 --cycles 0 -j 2 --out "$2" > "$2.log" 2>&1 || { cat "$2.log"; exit 1; }; }
-fem "$base" "$work/torque"
-fem "$(variant n2s_rotation 'load_control = "rotation"')" "$work/n2s_rotation"
-fem "$(variant s2s 'contact = "surface_to_surface"')" "$work/s2s"
+fem "$(variant n2s_torque 'contact = "node_to_surface"')" "$work/torque"
+fem "$(variant n2s_rotation 'contact = "node_to_surface"' 'load_control = "rotation"')" "$work/n2s_rotation"
+fem "$base" "$work/s2s"  # the default contact
 grep -q "contact surface_to_surface (rotation control)" "$work/s2s.log"
 grep -q "contact node_to_surface (torque control)" "$work/torque.log"
 

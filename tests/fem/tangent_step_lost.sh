@@ -7,7 +7,9 @@ set -euo pipefail
 gearval=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
 ccx=$(command -v ccx)
-case_file=$src/cases/chen2021_c025.toml
+# Torque control (node-to-surface contact): only there is the (1 + s) T step optional.
+case_file=$work/c025_n2s.toml
+{ cat "$src/cases/chen2021_c025.toml"; printf '\n[fem]\ncontact = "node_to_surface"\n'; } > "$case_file"
 wrapper() {  # wrapper STEP: a ccx that breaks that step's load line first
   local w=$work/ccx_break_step$1
   cat > "$w" <<SH

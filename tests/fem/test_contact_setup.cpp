@@ -185,13 +185,16 @@ TEST_CASE("a small first load increment only at the load-extended positions", "[
 }
 
 TEST_CASE("load control: auto is torque for node-to-surface, rotation for surface-to-surface", "[fem]") {
-  Case c;  // quad4, contact auto -> node-to-surface
+  Case c;  // the defaults: quad4, surface-to-surface contact
+  CHECK(contact_formulation(c) == ContactFormulation::surface_to_surface);
+  CHECK(load_control(c) == LoadControl::rotation);
+  c.fem.contact_auto = true;  // fem.contact = "auto": quad4 -> node-to-surface
+  CHECK(contact_formulation(c) == ContactFormulation::node_to_surface);
   CHECK(load_control(c) == LoadControl::torque);
   c.mesh.element = meshing::ElementType::quad8;  // auto -> surface-to-surface
   CHECK(load_control(c) == LoadControl::rotation);
   c.mesh.element = meshing::ElementType::quad4;
   c.fem.contact_auto = false;
-  c.fem.contact = ContactFormulation::surface_to_surface;
   CHECK(load_control(c) == LoadControl::rotation);
   c.fem.load_control = LoadControl::rotation;
   CHECK(load_control(c) == LoadControl::rotation);
