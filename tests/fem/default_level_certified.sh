@@ -1,19 +1,18 @@
 #!/usr/bin/env bash
 # The default FE level is a measured choice, checked against the shipped convergence studies
-# (reports/results/<case>/convergence_solutions.csv, levels 0-4, eight sentinels: the six of the
-# model 0.6.0 campaigns plus dtp_after_entry and dtp_before_exit, solved in session 8 with model
-# 0.7.0). The verdicts are recorded: this test fails (to be updated) the day a study or the GCI
-# analysis moves.
-#   chen2021_c025 (40 of 40 solves; its level-4 solve before P lost only its 1.1 T step, and since
-#   session 8 that keeps the secant) certifies level 1, the default (0.982 %, before P), and level 2
-#   (0.326 %);
-#   chen2021 (40 of 40; its STP->DTP switch rows from model 0.7.0, which gives the undercut lip the
-#   tip-corner size) certifies no level: the load-extended sentinel before P (the wheel tip corner
-#   on the pinion flank) changes by -0.18 / -0.17 % per level at L2-L4, so p is forced to 0.5
-#   (1.98 % at L1, 1.59 % at L2); the other seven are <= 0.88 % at L1 and <= 0.41 % at L2;
+# (reports/results/<case>/convergence_solutions.csv: eight sentinels, surface-to-surface contact,
+# the default since model 0.8.0). The verdicts are recorded: this test fails (to be updated) the
+# day a study or the GCI analysis moves.
+#   chen2021 (s2s_study/ says how it was made: levels 0-3 in one run, level 4 solved apart and
+#   appended, 40 of 40) certifies level 1 (0.855 %); the load-extended sentinel before P levels off;
+#   chen2021_c025 (s2s_study/: levels 0-3 in one run, 32 of 32) certifies level 1 (0.818 %).
+# History, node-to-surface contact (n2s_study/, model 0.7.0, 40 of 40 each):
+#   chen2021_c025 certifies level 1 (0.982 %, before P) and level 2 (0.326 %);
+#   chen2021 certifies no level: the load-extended sentinel before P (the wheel tip corner on the
+#   pinion flank) changes by -0.18 / -0.17 % per level at L2-L4, so p is forced to 0.5 (1.98 % at
+#   L1, 1.59 % at L2); the other seven are <= 0.88 % at L1 and <= 0.41 % at L2;
 #   the model 0.5.0 study with a 0.25 mm tip edge round (tip_round_025/, six sentinels) certifies
-#   no level;
-#   chen2021 with surface-to-surface contact (s2s_study/, session 9) certifies level 1.
+#   no level.
 # Also checks the warning for an uncertified level and the note for a finer one. The rows' theta
 # must be where study_sentinels puts each sentinel (re-analysis rejects a row 1e-9 rad off), so
 # this also checks that the two DTP-side near-switch sentinels sit on the sweep's positions.
@@ -27,53 +26,64 @@ expect() {  # expect FILE TEXT
   grep -qF "$2" "$1" || { echo "missing in $1: $2"; cat "$1"; exit 1; }
 }
 
-study=$src/reports/results/chen2021_c025/convergence_solutions.csv
-analyse "$src/cases/chen2021_c025.toml" "$study" c025
-expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
-expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.982 %"
-expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.326 %"
-if grep -q "warning\|note" "$work/c025.err"; then cat "$work/c025.err"; exit 1; fi  # the default is the coarsest
-echo "chen2021_c025: default fem.level = 1 certified (0.982 %), level 2 too (0.326 %)"
+n2s() {  # n2s CASE NAME [LINES...]: the case with node-to-surface contact (the history studies)
+  local f=$work/$2.toml
+  { cat "$src/cases/$1.toml"; printf '\n[fem]\ncontact = "node_to_surface"\n'; shift 2; printf '%s\n' "$@"; } > "$f"
+  echo "$f"
+}
 
 study=$src/reports/results/chen2021/convergence_solutions.csv
 analyse "$src/cases/chen2021.toml" "$study" chen2021
-expect "$work/chen2021.log" "No level reached GCI <= 1 % at every sentinel"
-expect "$work/chen2021.log" "level 1: largest GCI over 8 of 8 sentinels = 1.979 %"
-expect "$work/chen2021.log" "level 2: largest GCI over 8 of 8 sentinels = 1.588 %"
-expect "$work/chen2021.err" "warning: fem.level = 1 is not certified by this study"
+expect "$work/chen2021.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/chen2021.log" "level 1: largest GCI over 8 of 8 sentinels = 0.855 %"
+expect "$work/chen2021.log" "level 2: largest GCI over 8 of 8 sentinels = 0.398 %"
+expect "$work/chen2021.log" "level 4: largest GCI over 8 of 8 sentinels = 0.124 %"
+expect "$work/chen2021.log" "extended_dtp_before_switch L4/3/2: k = 2.18803e+08 / 2.18848e+08 / 2.18983e+08 N/m, p = 3.21"
+if grep -q "warning\|note" "$work/chen2021.err"; then cat "$work/chen2021.err"; exit 1; fi  # the default is the coarsest
+echo "chen2021: default fem.level = 1 certified (0.855 %)"
+
+study=$src/reports/results/chen2021_c025/convergence_solutions.csv
+analyse "$src/cases/chen2021_c025.toml" "$study" c025
+expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.818 %"
+expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.640 %"
+if grep -q "warning\|note" "$work/c025.err"; then cat "$work/c025.err"; exit 1; fi
+echo "chen2021_c025: default fem.level = 1 certified (0.818 %)"
+
+# History: the node-to-surface studies (model 0.7.0).
+study=$src/reports/results/chen2021_c025/n2s_study/convergence_solutions.csv
+analyse "$(n2s chen2021_c025 c025_n2s)" "$study" c025_n2s
+expect "$work/c025_n2s.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/c025_n2s.log" "level 1: largest GCI over 8 of 8 sentinels = 0.982 %"
+expect "$work/c025_n2s.log" "level 2: largest GCI over 8 of 8 sentinels = 0.326 %"
+echo "chen2021_c025, node-to-surface: level 1 certified (0.982 %), level 2 too (0.326 %)"
+
+study=$src/reports/results/chen2021/n2s_study/convergence_solutions.csv
+analyse "$(n2s chen2021 chen2021_n2s)" "$study" chen2021_n2s
+expect "$work/chen2021_n2s.log" "No level reached GCI <= 1 % at every sentinel"
+expect "$work/chen2021_n2s.log" "level 1: largest GCI over 8 of 8 sentinels = 1.979 %"
+expect "$work/chen2021_n2s.log" "level 2: largest GCI over 8 of 8 sentinels = 1.588 %"
+expect "$work/chen2021_n2s.err" "warning: fem.level = 1 is not certified by this study"
 grep -v extended_dtp_before_switch "$study" > "$work/chen2021_seven.csv"
-analyse "$src/cases/chen2021.toml" "$work/chen2021_seven.csv" chen2021_seven
+analyse "$work/chen2021_n2s.toml" "$work/chen2021_seven.csv" chen2021_seven
 expect "$work/chen2021_seven.log" "level 1: largest GCI over 7 of 8 sentinels = 0.876 %"
 expect "$work/chen2021_seven.log" "level 2: largest GCI over 7 of 8 sentinels = 0.409 %"
-echo "chen2021: recorded verdict holds (no level; 1.98 % at L1 before P, the other seven <= 0.88 %)"
+echo "chen2021, node-to-surface: recorded verdict holds (no level; 1.98 % at L1 before P, the other seven <= 0.88 %)"
 
-# The same pair with a 0.25 mm tip edge round (model 0.5.0, tip_round_025/): still no level; the
-# load-extended sentinel after theta_d keeps every level above 1 %, the other five are <= 0.854 % at
-# level 2 (that study predates the two DTP-side sentinels, so it can certify no level anyway).
+# The same pair with a 0.25 mm tip edge round (model 0.5.0, tip_round_025/, node-to-surface): still
+# no level; the load-extended sentinel after theta_d keeps every level above 1 %, the other five are
+# <= 0.854 % at level 2 (that study predates the two DTP-side sentinels, so it can certify no level anyway).
 study=$src/reports/results/chen2021_c025/tip_round_025/convergence_solutions.csv
-{ cat "$src/cases/chen2021_c025.toml"; printf '\n[mesh]\ntip_edge_radius_mm = 0.25\n'; } > "$work/round.toml"
-"$gearval" fem "$work/round.toml" --convergence --from-solutions "$study" --out "$work/round" \
+round=$(n2s chen2021_c025 round '[mesh]' 'tip_edge_radius_mm = 0.25')
+"$gearval" fem "$round" --convergence --from-solutions "$study" --out "$work/round" \
   > "$work/round.log" 2>&1
 grep -q "No level reached GCI <= 1 % at every sentinel" "$work/round.log" || { cat "$work/round.log"; exit 1; }
 grep -q "level 2: largest GCI over 6 of 8 sentinels = 2.053 %" "$work/round.log" || { cat "$work/round.log"; exit 1; }
 grep -v extended_dtp_after_switch "$study" > "$work/round_five.csv"
-"$gearval" fem "$work/round.toml" --convergence --from-solutions "$work/round_five.csv" --out "$work/round5" \
+"$gearval" fem "$round" --convergence --from-solutions "$work/round_five.csv" --out "$work/round5" \
   > "$work/round5.log" 2>&1
 grep -q "level 2: largest GCI over 5 of 8 sentinels = 0.854 %" "$work/round5.log" || { cat "$work/round5.log"; exit 1; }
 echo "chen2021_c025, tip round 0.25 mm: recorded verdict holds (no level; 2.05 % at L2 after theta_d)"
-
-# The same chen2021 study with surface-to-surface contact (session 9, s2s_study/: levels 0-3 in one
-# run, level 4 solved apart and appended: 40 of 40): level 1 certified (0.855 %), the sentinel
-# before P levelled off.
-study=$src/reports/results/chen2021/s2s_study/convergence_solutions.csv
-{ cat "$src/cases/chen2021.toml"; printf '\n[fem]\ncontact = "surface_to_surface"\n'; } > "$work/s2s.toml"
-analyse "$work/s2s.toml" "$study" s2s
-expect "$work/s2s.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
-expect "$work/s2s.log" "level 1: largest GCI over 8 of 8 sentinels = 0.855 %"
-expect "$work/s2s.log" "level 2: largest GCI over 8 of 8 sentinels = 0.398 %"
-expect "$work/s2s.log" "level 4: largest GCI over 8 of 8 sentinels = 0.124 %"
-expect "$work/s2s.log" "extended_dtp_before_switch L4/3/2: k = 2.18803e+08 / 2.18848e+08 / 2.18983e+08 N/m, p = 3.21"
-echo "chen2021, surface-to-surface contact: level 1 certified (0.855 %)"
 
 # A level below the certified one is flagged with the level to use; a finer one gets a note.
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
