@@ -32,7 +32,7 @@ struct FemSettings {
   Plane plane = Plane::stress;  // plane stress with thickness b (most TVMS papers), or strain
   // Surface-to-surface by default: with node-to-surface a sharp tip corner bearing on the other
   // flank (chen2021, load-extended DTP before P) drifts by -0.17 % per level and no level up to 4
-  // certifies; S2S levels off there (fem/README.md, "Contact formulation").
+  // certifies; S2S levels off there (fem/README.md, "Verdict on convergence, model 0.8.0").
   bool contact_auto = false;  // true: formulation from the element order (fem.md §2) ...
   ContactFormulation contact = ContactFormulation::surface_to_surface;  // ... else this one
   ContactExtent contact_extent = ContactExtent::tooth;
