@@ -5,7 +5,8 @@
 # day a study or the GCI analysis moves.
 #   chen2021 (s2s_study/ says how it was made: levels 0-3 in one run, level 4 solved apart and
 #   appended, 40 of 40) certifies level 1 (0.855 %); the load-extended sentinel before P levels off;
-#   chen2021_c025 (s2s_study/: levels 0-3 in one run, 32 of 32) certifies level 1 (0.818 %).
+#   chen2021_c025 (s2s_study/: levels 0-3 in one run, level 4 at six sentinels solved apart and
+#   appended, 38 of 40) certifies level 1 (0.692 %) and level 2 (0.294 %).
 # History, node-to-surface contact (n2s_study/, model 0.7.0, 40 of 40 each):
 #   chen2021_c025 certifies level 1 (0.982 %, before P) and level 2 (0.326 %);
 #   chen2021 certifies no level: the load-extended sentinel before P (the wheel tip corner on the
@@ -45,10 +46,11 @@ echo "chen2021: default fem.level = 1 certified (0.855 %)"
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 analyse "$src/cases/chen2021_c025.toml" "$study" c025
 expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
-expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.818 %"
-expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.640 %"
+expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.692 %"
+expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.294 %"
+expect "$work/c025.log" "level 4: largest GCI over 6 of 8 sentinels = 0.083 %"
 if grep -q "warning\|note" "$work/c025.err"; then cat "$work/c025.err"; exit 1; fi
-echo "chen2021_c025: default fem.level = 1 certified (0.818 %)"
+echo "chen2021_c025: default fem.level = 1 certified (0.692 %)"
 
 # History: the node-to-surface studies (model 0.7.0).
 study=$src/reports/results/chen2021_c025/n2s_study/convergence_solutions.csv
