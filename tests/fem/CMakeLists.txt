@@ -30,5 +30,5 @@ set_tests_properties(load_control PROPERTIES LABELS requires_ccx)
 # The x10-penalty retry, with a ccx that fails the first run of a position ("too many cutbacks").
 add_test(NAME penalty_retry
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/penalty_retry.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
-          ${CMAKE_BINARY_DIR}/test_work/penalty_retry)
-set_tests_properties(penalty_retry PROPERTIES LABELS requires_ccx ENVIRONMENT PYTHON=${GEARVAL_PYTHON})
+          ${CMAKE_BINARY_DIR}/test_work/penalty_retry ${GEARVAL_PYTHON})
+set_tests_properties(penalty_retry PROPERTIES LABELS requires_ccx)

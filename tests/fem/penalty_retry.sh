@@ -7,7 +7,7 @@
 #   retried; k comes from the centred pass at the case's penalty, so there is no warning and the
 #   penalty column is the case's.
 set -euo pipefail
-gearval=$1 src=$2 work=$3
+gearval=$1 src=$2 work=$3 py=${4:-python3}
 rm -rf "$work" && mkdir -p "$work"
 ccx=$(command -v ccx)
 fake=$work/ccx_cutbacks_once
@@ -32,7 +32,7 @@ K=$(col "$work/plain/tvms_fem.csv" penalty_Pa_per_m)
 # Torque control: the retry is the solve.
 grep -q "warning: first solve failed (.*too many cutbacks.*); retried with penalty x10" "$work/n2s.log" ||
   { echo "torque control: no retry warning"; cat "$work/n2s.log"; exit 1; }
-"${PYTHON:-python3}" -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(abs(a / b - 10) > 1e-9)" \
+"$py" -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(abs(a / b - 10) > 1e-9)" \
   "$(col "$work/n2s/tvms_fem.csv" penalty_Pa_per_m)" "$K" || { echo "torque control: penalty not x10"; exit 1; }
 [[ $(col "$work/n2s/tvms_fem.csv" checks) == ok ]]
 
