@@ -40,7 +40,9 @@ struct FemSettings {
   SlaveChoice slave = SlaveChoice::tip_side;
   // Penalty K = penalty_factor * E / h [Pa/m], h the mean element-edge length on the drive
   // flanks: a stiffness relative to the contact elements' own, so it scales with refinement.
-  double penalty_factor = 10.0;
+  // 100 since model 0.9.0: the tip-corner elements are h/8, and at 10 S2S was still 0.5 % soft
+  // there at every level (10 -> 100: +0.81 / +0.52 / +0.52 % at L1-L3; 100 -> 1000: +0.04 %).
+  double penalty_factor = 100.0;
   int level = 1;          // mesh level of FE solves (overrides mesh.level): the coarsest the GCI
                           // study certifies at <= 1 % for both Table 1 readings (fem/README.md,
                           // "Default level")
@@ -50,6 +52,9 @@ struct FemSettings {
   double timeout = 900;   // wall-clock limit per ccx solve [s]
   bool ccx_keep_heap = true;  // CcxJob::keep_heap: faster solves, higher peak memory
   double tangent_step = 0.1;  // tangent stiffness from extra steps at (1 -/+ this) T
+  // Rotation control: solve a centred pass at the bracketing pass's interpolated rotations of
+  // (1 - s) T, T, (1 + s) T, or take k and k_t from the bracketing pass's samples (10 % apart).
+  bool centred_pass = false;
   // ccx's Newton stopping ratio R_n^alpha (largest residual / average nodal force). ccx's 0.005
   // stalls at a residual floor of ~1e-5 of the contact force in a few contact states (the
   // iterations repeat the same correction): fem/README.md, "Solver tolerance".

@@ -152,9 +152,8 @@ LoadControl load_control(const Case& c) {
   return lc;
 }
 
-// Linear between two samples. The chord across a 10 % step missed by 0.07 % (T(theta) has a kink
-// wherever a slave node comes into contact), so the solve interpolates only from a pass whose
-// samples sit next to the targets (solve_position, "centred pass").
+// Linear between two samples. T(theta) has a kink wherever a slave node comes into contact, so
+// the chord across a 10 % step carries an error (solve_position, fem.centred_pass).
 double interpolate_rotation(const std::vector<double>& torques, const std::vector<double>& rotations,
                             double torque) {
   if (torques.size() != rotations.size() || torques.size() < 2)
@@ -390,9 +389,9 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     }
   }
   // One ccx job, with the 10x-penalty retry on "too many cutbacks": contact chattering near the
-  // zone switches ends so at penalty factor 10 for a few positions; a 10x stiffer penalty
-  // converges there (measured: chen2021_c025 at theta = 13.5 deg) and moves k by only 0.2-0.3 %
-  // (penalty study, fem/README.md). The retry runs in its own directory, is reported as a warning
+  // zone switches ended so at penalty factor 10 for a few N2S positions; a 10x stiffer penalty
+  // converged there (measured: chen2021_c025 at theta = 13.5 deg), and from factor 100 on a
+  // decade moves k by < 0.05 % (penalty study, fem/README.md). The retry runs in its own directory, is reported as a warning
   // and in penalty_Pa_per_m, and replaces a first run that lost only its tangent step unless it
   // loses that step too.
   struct Attempt {
@@ -467,14 +466,14 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     r.rotation = rot(a.run, 2.0);
     r.rotation_high = tangent ? rot(a.run, 3.0) : std::numeric_limits<double>::quiet_NaN();
   } else {
-    // Two passes at least. A bracketing pass (steps at fractions of the guess) finds where
-    // (1 - s) T, T and (1 + s) T lie; a centred pass then puts steps at those rotations (and
-    // two more on either side), and k and k_t come from its samples. T(theta) is not smooth enough to
-    // interpolate over a whole bracket step: each slave node coming into contact adds stiffness,
-    // and across one 10 % step the chord missed the torque-controlled k by 0.07 % (chen2021_c025,
-    // level 0, STP middle). Steps 2 % apart failed there: a node at the edge of contact flipped in
-    // and out ("too many cutbacks"). A bracketing pass that misses is repeated from the secant
-    // nearest T.
+    // A bracketing pass (steps at fractions of the guess) finds where (1 - s) T, T and (1 + s) T
+    // lie, and by default k and k_t are interpolated between its samples, 10 % apart. With
+    // fem.centred_pass a second pass puts steps at those rotations (and two more on either side)
+    // and k and k_t come from its samples instead: twice the solve time, for a k that differed by
+    // at most ~0.1 % in the model 0.9.0 studies (fem/README.md, "Load control"), where the chord
+    // had missed the torque-controlled k by 0.07 % (N2S, chen2021_c025, level 0, STP middle).
+    // Centred steps 2 % apart failed there: a node at the edge of contact flipped in and out ("too
+    // many cutbacks"). A bracketing pass that misses is repeated from the secant nearest T.
     bool centred = false;
     std::vector<double> th, tq;
     auto nearest_to_T = [&](const std::vector<double>& torques) {  // index of the step nearest T
@@ -488,7 +487,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       tq.clear();
       for (int i = 1; i <= steps; ++i) th.push_back(rot(a.run, i)), tq.push_back(hub_torque(a.run, i));
       const bool bracketed = tq.front() <= (1 - s) * T && tq.back() >= (1 + s) * T;
-      if (bracketed && centred) break;
+      if (bracketed && (centred || !c.fem.centred_pass)) break;
       const std::size_t near = nearest_to_T(tq);
       if (pass == 4 || !(tq[near] > 0 && th[near] > 0))
         throw ToolError(fmt::format(

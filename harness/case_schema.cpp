@@ -286,7 +286,7 @@ std::vector<CaseKey> build_schema() {
                                        : v == "pinion" ? fem::SlaveChoice::pinion
                                                        : fem::SlaveChoice::wheel;
                        }));
-    s.push_back(real("fem.penalty_factor", 10, "contact penalty K = factor E / h_flank", "", 1, 0, 1e6,
+    s.push_back(real("fem.penalty_factor", 100, "contact penalty K = factor E / h_flank (h_flank the mean involute edge)", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
     s.push_back(integer("fem.level", 1, "mesh level of FE solves; 1 is the coarsest level the GCI study (fem.convergence_levels) "
                         "certifies at <= 1 % for c* = 0.25; for chen2021 no level up to 4 is, one load-extended "
@@ -316,6 +316,11 @@ std::vector<CaseKey> build_schema() {
                      1, 0, 1, [](Case& c, double v) { c.fem.first_increment_extended = v; }));
     s.push_back(real("fem.tangent_step", 0.1, "tangent stiffness from extra steps at (1 -/+ step) T", "", 1, 0,
                      0.5, [](Case& c, double v) { c.fem.tangent_step = v; }));
+    s.push_back(flag("fem.centred_pass", false,
+                     "rotation control: after the bracketing pass, a second ccx run at the rotations it "
+                     "interpolates for (1 -/+ tangent_step) T and T; false takes k and k_t from the "
+                     "bracketing pass's samples (fem/README.md, \"Load control\")",
+                     [](Case& c, bool v) { c.fem.centred_pass = v; }));
     CaseKey states;  // campaigns solve the FE reference at these wear states (Table 2's by default)
     states.path = "fem.cycles";
     states.default_value = std::vector<double>{0, 2.25e5};

@@ -29,7 +29,7 @@ expect() {  # expect FILE TEXT
 
 n2s() {  # n2s CASE NAME [LINES...]: the case with node-to-surface contact (the history studies)
   local f=$work/$2.toml
-  { cat "$src/cases/$1.toml"; printf '\n[fem]\ncontact = "node_to_surface"\n'; shift 2; printf '%s\n' "$@"; } > "$f"
+  { cat "$src/cases/$1.toml"; printf '\n[fem]\ncontact = "node_to_surface"\npenalty_factor = 10\n'; shift 2; printf '%s\n' "$@"; } > "$f"
   echo "$f"
 }
 

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Rotation control against torque control, with real ccx (chen2021_c025, level 0):
-# - node-to-surface contact solved both ways gives the same k (the rotation-controlled solve
-#   brackets T and interpolates; measured 0.02 % apart at chen2021's sentinel before P);
+# - node-to-surface contact solved both ways gives the same k: with the centred pass
+#   (fem.centred_pass = true) within 0.05 % (measured +0.024 / +0.017 % at the DTP / STP middles);
+#   from the bracketing pass alone (the default), whose samples lie 10 % apart, within 0.1 %
+#   (measured +0.030 / +0.058 %; model 0.9.0);
 # - surface-to-surface contact (the default; torque control cannot solve it: singular) solves
 #   under fem.load_control = auto and lands within the formulations' measured spread of the
 #   node-to-surface k (+0.04 / +0.20 % at chen2021's STP / DTP middles, level 1);
@@ -19,6 +21,8 @@ thetas=0.10805,0.30440  # DTP and STP middles
 fem() { "$gearval" fem "$1" --theta $thetas --level 0 --cycles 0 -j 2 --out "$2" > "$2.log" 2>&1 || { cat "$2.log"; exit 1; }; }
 fem "$(variant n2s_torque 'contact = "node_to_surface"')" "$work/torque"
 fem "$(variant n2s_rotation 'contact = "node_to_surface"' 'load_control = "rotation"')" "$work/n2s_rotation"
+fem "$(variant n2s_centred 'contact = "node_to_surface"' 'load_control = "rotation"' 'centred_pass = true')" \
+  "$work/n2s_centred"
 fem "$base" "$work/s2s"  # the default contact
 grep -q "contact surface_to_surface (rotation control)" "$work/s2s.log"
 grep -q "contact node_to_surface (torque control)" "$work/torque.log"
@@ -40,8 +44,13 @@ for x, y in zip(ra, rb):
     assert x["zone_fe"] == y["zone_fe"]
 PY
 }
-compare "$work/n2s_rotation/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 5e-4
+compare "$work/n2s_centred/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 5e-4
+compare "$work/n2s_centred/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_tangent_N_per_m 5e-3
+compare "$work/n2s_rotation/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 1e-3
 compare "$work/n2s_rotation/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_tangent_N_per_m 5e-3
+# The centred pass is a second ccx run; without it there is none.
+[[ -d $work/n2s_centred/work/N0_L0_p00/rotation_pass_2 && ! -e $work/n2s_rotation/work/N0_L0_p00/rotation_pass_2 ]] ||
+  { echo "centred pass: expected rotation_pass_2 with fem.centred_pass = true only"; exit 1; }
 compare "$work/s2s/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 5e-3
 # Under rotation control the wheel-bore moment is the torque, so it is not reported as a check.
 awk -F, 'NR==1{for(i=1;i<=NF;i++) if ($i=="torque_balance_error") c=i} NR>1 && $c!="nan"{exit 1}' \

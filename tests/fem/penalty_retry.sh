@@ -3,9 +3,11 @@
 # (the real ccx everywhere else):
 # - torque control (node-to-surface): the retry's solve is the result, with penalty_Pa_per_m x10
 #   and the warning "retried with penalty x10";
-# - rotation control (surface-to-surface, the default): only the bracketing pass failed and was
-#   retried; k comes from the centred pass at the case's penalty, so there is no warning and the
-#   penalty column is the case's.
+# - rotation control (surface-to-surface, the default) from the bracketing pass alone: as under
+#   torque control, the retry is the solve;
+# - rotation control with fem.centred_pass: only the bracketing pass failed and was retried; k
+#   comes from the centred pass at the case's penalty, so there is no warning and the penalty
+#   column is the case's.
 set -euo pipefail
 gearval=$1 src=$2 work=$3 py=${4:-python3}
 rm -rf "$work" && mkdir -p "$work"
@@ -26,15 +28,21 @@ col() { awk -F, -v name="$2" 'NR==1{for(i=1;i<=NF;i++) if ($i==name) c=i} NR==2{
 
 fem "$n2s" "$work/plain"
 GEARVAL_CCX=$fake fem "$n2s" "$work/n2s"
-GEARVAL_CCX=$fake fem "$src/cases/chen2021_c025.toml" "$work/s2s"
+GEARVAL_CCX=$fake fem "$src/cases/chen2021_c025.toml" "$work/s2s_single"
+centred=$work/c025_centred.toml
+{ cat "$src/cases/chen2021_c025.toml"; printf '\n[fem]\ncentred_pass = true\n'; } > "$centred"
+GEARVAL_CCX=$fake fem "$centred" "$work/s2s"
 K=$(col "$work/plain/tvms_fem.csv" penalty_Pa_per_m)
 
-# Torque control: the retry is the solve.
-grep -q "warning: first solve failed (.*too many cutbacks.*); retried with penalty x10" "$work/n2s.log" ||
-  { echo "torque control: no retry warning"; cat "$work/n2s.log"; exit 1; }
-"$py" -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(abs(a / b - 10) > 1e-9)" \
-  "$(col "$work/n2s/tvms_fem.csv" penalty_Pa_per_m)" "$K" || { echo "torque control: penalty not x10"; exit 1; }
-[[ $(col "$work/n2s/tvms_fem.csv" checks) == ok ]]
+# Torque control, and rotation control from the bracketing pass alone: the retry is the solve.
+for run in n2s s2s_single; do
+  grep -q "warning: first solve failed (.*too many cutbacks.*); retried with penalty x10" "$work/$run.log" ||
+    { echo "$run: no retry warning"; cat "$work/$run.log"; exit 1; }
+  "$py" -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(abs(a / b - 10) > 1e-9)" \
+    "$(col "$work/$run/tvms_fem.csv" penalty_Pa_per_m)" "$K" || { echo "$run: penalty not x10"; exit 1; }
+  [[ $(col "$work/$run/tvms_fem.csv" checks) == ok ]]
+done
+[[ ! -e $work/s2s_single/work/N0_L0_p00/rotation_pass_2 ]] || { echo "s2s_single: a centred pass ran"; exit 1; }
 
 # Rotation control: the bracketing pass was retried, the centred pass was not.
 [[ -f $work/s2s/work/N0_L0_p00/retry_penalty_x10/job.dat ]] || { echo "rotation control: no retry ran"; exit 1; }
@@ -44,4 +52,4 @@ if grep -q "retried with penalty x10" "$work/s2s.log"; then
 fi
 [[ $(col "$work/s2s/tvms_fem.csv" penalty_Pa_per_m) == "$K" ]] || { echo "rotation control: penalty not the case's"; exit 1; }
 [[ $(col "$work/s2s/tvms_fem.csv" checks) == ok ]]
-echo "penalty retry: torque control reports it (K x10); rotation control's bracketing-pass retry does not reach k"
+echo "penalty retry: torque control and the single rotation pass report it (K x10); with the centred pass the bracketing-pass retry does not reach k"
