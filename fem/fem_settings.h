@@ -43,9 +43,10 @@ struct FemSettings {
   // 100 since model 0.9.0: the tip-corner elements are h/8, and at 10 S2S was still 0.5 % soft
   // there at every level (10 -> 100: +0.81 / +0.52 / +0.52 % at L1-L3; 100 -> 1000: +0.04 %).
   double penalty_factor = 100.0;
-  int level = 1;          // mesh level of FE solves (overrides mesh.level): the coarsest the GCI
-                          // study certifies at <= 1 % for both Table 1 readings (fem/README.md,
-                          // "Default level")
+  int level = 1;          // mesh level of FE solves (overrides mesh.level). Not the coarsest level
+                          // the model 0.9.0 study certifies (3 for chen2021, GCI 0.842 %; level 1:
+                          // 1.539 %), kept for its cost while that choice is open (fem/README.md,
+                          // "Verdict on convergence, model 0.9.0")
   int positions = 24;     // positions per mesh period (sweep default)
   std::vector<double> cycles = {0.0, 2.25e5};  // wear states a campaign solves (Table 2's)
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)

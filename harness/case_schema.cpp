@@ -288,9 +288,9 @@ std::vector<CaseKey> build_schema() {
                        }));
     s.push_back(real("fem.penalty_factor", 100, "contact penalty K = factor E / h_flank (h_flank the mean involute edge)", "", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.penalty_factor = v; }));
-    s.push_back(integer("fem.level", 1, "mesh level of FE solves; 1 is the coarsest level the GCI study (fem.convergence_levels) "
-                        "certifies at <= 1 % for c* = 0.25; for chen2021 no level up to 4 is, one load-extended "
-                        "sentinel converging slowly (fem/README.md, \"Default level\")", 0, 10,
+    s.push_back(integer("fem.level", 1, "mesh level of FE solves; the model 0.9.0 study certifies level 3 for chen2021 "
+                        "(GCI 0.842 %), level 1 has 1.539 %: kept as the default for its cost, the study warns "
+                        "(fem/README.md, \"Verdict on convergence, model 0.9.0\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
     s.push_back(integer("fem.positions", 24, "FE positions per mesh period", 1, 10000,

@@ -3,10 +3,15 @@
 # (reports/results/<case>/convergence_solutions.csv: eight sentinels, surface-to-surface contact,
 # the default since model 0.8.0). The verdicts are recorded: this test fails (to be updated) the
 # day a study or the GCI analysis moves.
-#   chen2021 (s2s_study/ says how it was made: levels 0-3 in one run, level 4 solved apart and
-#   appended, 40 of 40) certifies level 1 (0.855 %); the load-extended sentinel before P levels off;
-#   chen2021_c025 (s2s_study/: levels 0-3 in one run, level 4 at six sentinels solved apart and
-#   appended, 38 of 40) certifies level 1 (0.692 %) and level 2 (0.294 %).
+#   chen2021 (model 0.9.0: penalty factor 100, k from the bracketing pass; study/ says how it was
+#   made: levels 0-3 in one run, level 4 solved apart and appended, 40 of 40) certifies level 3
+#   (0.842 %), not the default level 1 (1.539 %, the load-extended sentinel before P) nor level 2
+#   (1.054 %, the DTP middle), so the re-analysis warns;
+#   chen2021_c025 (model 0.8.0, not redone: penalty factor 10, centred pass; s2s_study/: levels 0-3
+#   in one run, level 4 at six sentinels solved apart and appended, 38 of 40) certifies level 1
+#   (0.692 %) and level 2 (0.294 %).
+# History, surface-to-surface at penalty factor 10 (chen2021/penalty10_study/, model 0.8.0): level 1
+#   certified (0.855 %), but factor 10 was ~0.5 % soft at the sentinel before P at every level.
 # History, node-to-surface contact (n2s_study/, model 0.7.0, 40 of 40 each):
 #   chen2021_c025 certifies level 1 (0.982 %, before P) and level 2 (0.326 %);
 #   chen2021 certifies no level: the load-extended sentinel before P (the wheel tip corner on the
@@ -35,13 +40,24 @@ n2s() {  # n2s CASE NAME [LINES...]: the case with node-to-surface contact (the 
 
 study=$src/reports/results/chen2021/convergence_solutions.csv
 analyse "$src/cases/chen2021.toml" "$study" chen2021
-expect "$work/chen2021.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
-expect "$work/chen2021.log" "level 1: largest GCI over 8 of 8 sentinels = 0.855 %"
-expect "$work/chen2021.log" "level 2: largest GCI over 8 of 8 sentinels = 0.398 %"
-expect "$work/chen2021.log" "level 4: largest GCI over 8 of 8 sentinels = 0.124 %"
-expect "$work/chen2021.log" "extended_dtp_before_switch L4/3/2: k = 2.18803e+08 / 2.18848e+08 / 2.18983e+08 N/m, p = 3.21"
-if grep -q "warning\|note" "$work/chen2021.err"; then cat "$work/chen2021.err"; exit 1; fi  # the default is the coarsest
-echo "chen2021: default fem.level = 1 certified (0.855 %)"
+expect "$work/chen2021.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 1)"
+expect "$work/chen2021.log" "level 1: largest GCI over 8 of 8 sentinels = 1.539 %"
+expect "$work/chen2021.log" "level 2: largest GCI over 8 of 8 sentinels = 1.054 %"
+expect "$work/chen2021.log" "level 3: largest GCI over 8 of 8 sentinels = 0.842 %"
+expect "$work/chen2021.log" "level 4: largest GCI over 8 of 8 sentinels = 0.672 %"
+expect "$work/chen2021.log" "extended_dtp_before_switch L4/3/2: k = 2.19793e+08 / 2.19957e+08 / 2.20152e+08 N/m, p = 0.51"
+expect "$work/chen2021.err" "warning: fem.level = 1 is not certified by this study (GCI > 1 % at a sentinel): set fem.level = 3"
+echo "chen2021: recorded verdict holds (level 3 certified, 0.842 %; the default level 1 is not, 1.539 %)"
+
+study=$src/reports/results/chen2021/penalty10_study/convergence_solutions.csv
+analyse "$src/cases/chen2021.toml" "$study" chen2021_f10
+expect "$work/chen2021_f10.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/chen2021_f10.log" "level 1: largest GCI over 8 of 8 sentinels = 0.855 %"
+expect "$work/chen2021_f10.log" "level 2: largest GCI over 8 of 8 sentinels = 0.398 %"
+expect "$work/chen2021_f10.log" "level 4: largest GCI over 8 of 8 sentinels = 0.124 %"
+expect "$work/chen2021_f10.log" "extended_dtp_before_switch L4/3/2: k = 2.18803e+08 / 2.18848e+08 / 2.18983e+08 N/m, p = 3.21"
+if grep -q "warning\|note" "$work/chen2021_f10.err"; then cat "$work/chen2021_f10.err"; exit 1; fi
+echo "chen2021, penalty factor 10 (model 0.8.0): level 1 certified (0.855 %)"
 
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 analyse "$src/cases/chen2021_c025.toml" "$study" c025
