@@ -391,9 +391,9 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   // One ccx job, with the 10x-penalty retry on "too many cutbacks": contact chattering near the
   // zone switches ended so at penalty factor 10 for a few N2S positions; a 10x stiffer penalty
   // converged there (measured: chen2021_c025 at theta = 13.5 deg), and from factor 100 on a
-  // decade moves k by < 0.05 % (penalty study, fem/README.md). The retry runs in its own directory, is reported as a warning
-  // and in penalty_Pa_per_m, and replaces a first run that lost only its tangent step unless it
-  // loses that step too.
+  // decade moves k by < 0.05 % (penalty study, fem/README.md). The retry runs in its own
+  // directory, is reported as a warning and in penalty_Pa_per_m, and replaces a first run that
+  // lost only its tangent step unless it loses that step too.
   struct Attempt {
     CcxRun run;
     bool have_run = false;  // every required block complete

@@ -286,8 +286,9 @@ std::vector<CaseKey> build_schema() {
                                        : v == "pinion" ? fem::SlaveChoice::pinion
                                                        : fem::SlaveChoice::wheel;
                        }));
-    s.push_back(real("fem.penalty_factor", 100, "contact penalty K = factor E / h_flank (h_flank the mean involute edge)", "", 1, 0, 1e6,
-                     [](Case& c, double v) { c.fem.penalty_factor = v; }));
+    s.push_back(real("fem.penalty_factor", 100,
+                     "contact penalty K = factor E / h_flank (h_flank the mean involute edge)", "", 1, 0,
+                     1e6, [](Case& c, double v) { c.fem.penalty_factor = v; }));
     s.push_back(integer("fem.level", 1, "mesh level of FE solves; the model 0.9.0 study certifies level 3 for chen2021 "
                         "(GCI 0.842 %), level 1 has 1.539 %: kept as the default for its cost, the study warns "
                         "(fem/README.md, \"Verdict on convergence, model 0.9.0\")", 0, 10,
