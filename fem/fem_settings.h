@@ -43,14 +43,16 @@ struct FemSettings {
   // 100 since model 0.9.0: the tip-corner elements are h/8, and at 10 S2S was still 0.5 % soft
   // there at every level (10 -> 100: +0.81 / +0.52 / +0.52 % at L1-L3; 100 -> 1000: +0.04 %).
   double penalty_factor = 100.0;
-  int level = 1;          // mesh level of FE solves (overrides mesh.level). Not the coarsest level
-                          // the model 0.9.0 study certifies (3 for chen2021, GCI 0.842 %; level 1:
-                          // 1.539 %), kept for its cost while that choice is open (fem/README.md,
-                          // "Verdict on convergence, model 0.9.0")
+  int level = 3;          // mesh level of FE solves (overrides mesh.level): the coarsest level the
+                          // model 0.9.0 study certifies for chen2021 (GCI 0.842 %; level 1: 1.539 %,
+                          // level 2: 1.054 %; fem/README.md, "Default level")
   int positions = 24;     // positions per mesh period (sweep default)
   std::vector<double> cycles = {0.0, 2.25e5};  // wear states a campaign solves (Table 2's)
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)
-  double timeout = 900;   // wall-clock limit per ccx solve [s]
+  // Wall-clock limit per ccx solve [s]. A guard against a hung solve, not a budget: at level 4 a
+  // solve took 311-568 s two at a time on 2 cores, and a campaign runs three at once (the study's
+  // two beside a sweep's), so 900 s (the limit up to session 11) was too close.
+  double timeout = 3600;
   bool ccx_keep_heap = true;  // CcxJob::keep_heap: faster solves, higher peak memory
   double tangent_step = 0.1;  // tangent stiffness from extra steps at (1 -/+ this) T
   // Rotation control: solve a centred pass at the bracketing pass's interpolated rotations of

@@ -470,7 +470,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     // lie, and by default k and k_t are interpolated between its samples, 10 % apart. With
     // fem.centred_pass a second pass puts steps at those rotations (and two more on either side)
     // and k and k_t come from its samples instead: twice the solve time, for a k that differed by
-    // at most ~0.1 % in the model 0.9.0 studies (fem/README.md, "Load control"), where the chord
+    // at most ~0.1 % in chen2021's model 0.9.0 study (fem/README.md, "Load control"), where the chord
     // had missed the torque-controlled k by 0.07 % (N2S, chen2021_c025, level 0, STP middle).
     // Centred steps 2 % apart failed there: a node at the edge of contact flipped in and out ("too
     // many cutbacks"). A bracketing pass that misses is repeated from the secant nearest T.

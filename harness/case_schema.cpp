@@ -289,16 +289,18 @@ std::vector<CaseKey> build_schema() {
     s.push_back(real("fem.penalty_factor", 100,
                      "contact penalty K = factor E / h_flank (h_flank the mean involute edge)", "", 1, 0,
                      1e6, [](Case& c, double v) { c.fem.penalty_factor = v; }));
-    s.push_back(integer("fem.level", 1, "mesh level of FE solves; the model 0.9.0 study certifies level 3 for chen2021 "
-                        "(GCI 0.842 %), level 1 has 1.539 %: kept as the default for its cost, the study warns "
-                        "(fem/README.md, \"Verdict on convergence, model 0.9.0\")", 0, 10,
+    s.push_back(integer("fem.level", 3, "mesh level of FE solves: the coarsest level the model 0.9.0 study "
+                        "certifies for chen2021 (GCI 0.842 %; level 1 1.539 %, level 2 1.054 %; fem/README.md, "
+                        "\"Default level\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;
     s.push_back(integer("fem.positions", 24, "FE positions per mesh period", 1, 10000,
                         [](Case& c, long long v) { c.fem.positions = static_cast<int>(v); }));
     s.push_back(integer("fem.threads", 1, "ccx threads per solve (run positions in parallel instead)", 1, 64,
                         [](Case& c, long long v) { c.fem.threads = static_cast<int>(v); }));
-    s.push_back(real("fem.timeout_s", 900, "wall-clock limit per ccx solve", "s", 1, 0, 1e6,
+    s.push_back(real("fem.timeout_s", 3600,
+                     "wall-clock limit per ccx solve (a hang guard: level-4 solves take 5-10 min, "
+                     "longer when a campaign runs three on two cores)", "s", 1, 0, 1e6,
                      [](Case& c, double v) { c.fem.timeout = v; }));
     s.push_back(flag("fem.ccx_keep_heap", true,
                      "run ccx with glibc keeping freed memory in its heap (MALLOC_MMAP_THRESHOLD_ and "

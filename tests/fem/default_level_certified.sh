@@ -5,11 +5,12 @@
 # day a study or the GCI analysis moves.
 #   chen2021 (model 0.9.0: penalty factor 100, k from the bracketing pass; study/ says how it was
 #   made: levels 0-3 in one run, level 4 solved apart and appended, 40 of 40) certifies level 3
-#   (0.842 %), not the default level 1 (1.539 %, the load-extended sentinel before P) nor level 2
-#   (1.054 %, the DTP middle), so the re-analysis warns;
+#   (0.842 %), the default since session 12, not level 1 (1.539 %, the load-extended sentinel
+#   before P) nor level 2 (1.054 %, the DTP middle): no warning and no note;
 #   chen2021_c025 (model 0.8.0, not redone: penalty factor 10, centred pass; s2s_study/: levels 0-3
 #   in one run, level 4 at six sentinels solved apart and appended, 38 of 40) certifies level 1
-#   (0.692 %) and level 2 (0.294 %).
+#   (0.692 %) and level 2 (0.294 %), so the default level 3 gets the note that a coarser one is
+#   certified.
 # History, surface-to-surface at penalty factor 10 (chen2021/penalty10_study/, model 0.8.0): level 1
 #   certified (0.855 %), but factor 10 was ~0.5 % soft at the sentinel before P at every level.
 # History, node-to-surface contact (n2s_study/, model 0.7.0, 40 of 40 each):
@@ -40,38 +41,38 @@ n2s() {  # n2s CASE NAME [LINES...]: the case with node-to-surface contact (the 
 
 study=$src/reports/results/chen2021/convergence_solutions.csv
 analyse "$src/cases/chen2021.toml" "$study" chen2021
-expect "$work/chen2021.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 1)"
+expect "$work/chen2021.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 3)"
 expect "$work/chen2021.log" "level 1: largest GCI over 8 of 8 sentinels = 1.539 %"
 expect "$work/chen2021.log" "level 2: largest GCI over 8 of 8 sentinels = 1.054 %"
 expect "$work/chen2021.log" "level 3: largest GCI over 8 of 8 sentinels = 0.842 %"
 expect "$work/chen2021.log" "level 4: largest GCI over 8 of 8 sentinels = 0.672 %"
 expect "$work/chen2021.log" "extended_dtp_before_switch L4/3/2: k = 2.19793e+08 / 2.19957e+08 / 2.20152e+08 N/m, p = 0.51"
-expect "$work/chen2021.err" "warning: fem.level = 1 is not certified by this study (GCI > 1 % at a sentinel): set fem.level = 3"
-echo "chen2021: recorded verdict holds (level 3 certified, 0.842 %; the default level 1 is not, 1.539 %)"
+if grep -q "warning\|note" "$work/chen2021.err"; then cat "$work/chen2021.err"; exit 1; fi
+echo "chen2021: recorded verdict holds (the default level 3 certified, 0.842 %; level 1 is not, 1.539 %)"
 
 study=$src/reports/results/chen2021/penalty10_study/convergence_solutions.csv
 analyse "$src/cases/chen2021.toml" "$study" chen2021_f10
-expect "$work/chen2021_f10.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/chen2021_f10.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 3)"
 expect "$work/chen2021_f10.log" "level 1: largest GCI over 8 of 8 sentinels = 0.855 %"
 expect "$work/chen2021_f10.log" "level 2: largest GCI over 8 of 8 sentinels = 0.398 %"
 expect "$work/chen2021_f10.log" "level 4: largest GCI over 8 of 8 sentinels = 0.124 %"
 expect "$work/chen2021_f10.log" "extended_dtp_before_switch L4/3/2: k = 2.18803e+08 / 2.18848e+08 / 2.18983e+08 N/m, p = 3.21"
-if grep -q "warning\|note" "$work/chen2021_f10.err"; then cat "$work/chen2021_f10.err"; exit 1; fi
+expect "$work/chen2021_f10.err" "note: fem.level = 3 is certified, and so is the coarser level 1"
 echo "chen2021, penalty factor 10 (model 0.8.0): level 1 certified (0.855 %)"
 
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 analyse "$src/cases/chen2021_c025.toml" "$study" c025
-expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 3)"
 expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.692 %"
 expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.294 %"
 expect "$work/c025.log" "level 4: largest GCI over 6 of 8 sentinels = 0.083 %"
-if grep -q "warning\|note" "$work/c025.err"; then cat "$work/c025.err"; exit 1; fi
-echo "chen2021_c025: default fem.level = 1 certified (0.692 %)"
+expect "$work/c025.err" "note: fem.level = 3 is certified, and so is the coarser level 1"
+echo "chen2021_c025 (model 0.8.0 study): level 1 certified (0.692 %), so the default level 3 is too"
 
 # History: the node-to-surface studies (model 0.7.0).
 study=$src/reports/results/chen2021_c025/n2s_study/convergence_solutions.csv
 analyse "$(n2s chen2021_c025 c025_n2s)" "$study" c025_n2s
-expect "$work/c025_n2s.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 1)"
+expect "$work/c025_n2s.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 3)"
 expect "$work/c025_n2s.log" "level 1: largest GCI over 8 of 8 sentinels = 0.982 %"
 expect "$work/c025_n2s.log" "level 2: largest GCI over 8 of 8 sentinels = 0.326 %"
 echo "chen2021_c025, node-to-surface: level 1 certified (0.982 %), level 2 too (0.326 %)"
@@ -81,7 +82,7 @@ analyse "$(n2s chen2021 chen2021_n2s)" "$study" chen2021_n2s
 expect "$work/chen2021_n2s.log" "No level reached GCI <= 1 % at every sentinel"
 expect "$work/chen2021_n2s.log" "level 1: largest GCI over 8 of 8 sentinels = 1.979 %"
 expect "$work/chen2021_n2s.log" "level 2: largest GCI over 8 of 8 sentinels = 1.588 %"
-expect "$work/chen2021_n2s.err" "warning: fem.level = 1 is not certified by this study"
+expect "$work/chen2021_n2s.err" "warning: fem.level = 3 is not certified by this study"
 grep -v extended_dtp_before_switch "$study" > "$work/chen2021_seven.csv"
 analyse "$work/chen2021_n2s.toml" "$work/chen2021_seven.csv" chen2021_seven
 expect "$work/chen2021_seven.log" "level 1: largest GCI over 7 of 8 sentinels = 0.876 %"
