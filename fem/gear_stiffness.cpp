@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -720,6 +721,13 @@ bool load_extended_candidate(const analytic::GearPair& pair, double theta) {
 
 double first_increment(const Case& c, const analytic::GearPair& pair, double theta) {
   return load_extended_candidate(pair, theta) ? c.fem.first_increment_extended : c.fem.first_increment;
+}
+
+double expected_peak_memory_mb(int level) {
+  static constexpr double measured[] = {449, 704, 1183, 2145, 4088};
+  constexpr int finest = static_cast<int>(std::size(measured)) - 1;
+  if (level <= finest) return measured[std::max(level, 0)];
+  return measured[finest] * std::pow(1.9, level - finest);
 }
 
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas) {

@@ -120,6 +120,11 @@ bool load_extended_candidate(const analytic::GearPair& pair, double theta);
 // candidate, fem.first_increment elsewhere.
 double first_increment(const Case& c, const analytic::GearPair& pair, double theta);
 
+// Peak ccx memory of one solve at a mesh level [MB], for a scheduler's memory budget: the largest
+// RSS of each level in chen2021's model 0.9.0 study, rounded up (five teeth per gear; 449 / 704 /
+// 1183 / 2145 / 4088 MB at levels 0-4), times 1.9 per level beyond. A bigger pair needs more.
+double expected_peak_memory_mb(int level);
+
 // Indices of `thetas` nearest a zone switch first (stable): solves beside a switch (tip-corner
 // contact, cut-backs) take up to 5x longer, and one started last leaves a core idle.
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas);

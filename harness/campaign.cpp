@@ -117,7 +117,8 @@ Plan plan_campaign(const CampaignOptions& o) {
       conv.args = {"fem", case_path.string(), "--convergence", "--out", "{out}", "-j", std::to_string(study_jobs)};
       conv.outputs = {"convergence.csv"};
       conv.timeout_s = 4 * 3600;
-      conv.memory_mb = 4096.0 * study_jobs;  // ccx peak RSS at level 4: ~3.6 GB (fem/README.md)
+      const auto& levels = c.fem.convergence_levels;
+      conv.memory_mb = study_jobs * fem::expected_peak_memory_mb(*std::max_element(levels.begin(), levels.end()));
       plan.jobs.push_back(conv);
     }
     const int level = o.level ? *o.level : c.fem.level;
@@ -138,6 +139,7 @@ Plan plan_campaign(const CampaignOptions& o) {
         j.args = {"fem", case_path.string(), "--theta", number_arg(theta), "--level",
                   std::to_string(level), "--cycles", number_arg(cycles), "--out", "{out}", "-j", "1"};
         j.outputs = {"tvms_fem.csv"};
+        j.memory_mb = fem::expected_peak_memory_mb(level);
         j.result_exit_codes = {0, 1};  // 1: solved, a sanity check failed (named in `checks`)
         plan.jobs.push_back(j);
       }
@@ -457,7 +459,8 @@ int run_campaign(const CampaignOptions& o) {
     throw InputError(fmt::format("--executor {}: not one of local, slurm", o.executor));
   const Plan plan = plan_campaign(o);
   if (o.dry_run) {
-    for (const auto& j : plan.jobs) std::cout << fmt::format("{}  {}\n", j.key.substr(0, 12), j.label);
+    for (const auto& j : plan.jobs)
+      std::cout << fmt::format("{}  {}  (~{:.0f} MB)\n", j.key.substr(0, 12), j.label, j.memory_mb);
     std::cout << fmt::format("{} jobs for {} case(s)\n", plan.jobs.size(), plan.case_names.size());
     return 0;
   }

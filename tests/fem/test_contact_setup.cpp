@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 #include "analytic/gear_geometry.h"
@@ -12,6 +13,8 @@
 #include "fem/gear_stiffness.h"
 #include "harness/case_file.h"
 #include "meshing/gear_pair_mesh.h"
+#include "util/atomic_file.h"
+#include "util/csv.h"
 #include "util/error.h"
 
 using namespace gearval;
@@ -237,4 +240,24 @@ TEST_CASE("rotation control: the rotation at a torque comes from the two samples
   const std::vector<double> T2 = {100, 300, 250, 400}, th2 = {1.0, 2.0, 3.0, 4.0};
   CHECK(interpolate_rotation(T2, th2, 275) == Approx(1.875));
   CHECK(interpolate_rotation(T2, th2, 350) == Approx(3.0 + 100.0 / 150.0));
+}
+
+TEST_CASE("a campaign budgets each FE job the peak memory its level took in the shipped study", "[fem]") {
+  // The table behind expected_peak_memory_mb is the largest ccx RSS per level of chen2021's study:
+  // a new study that needs more memory makes this fail until the table follows it.
+  const auto path = std::string(GEARVAL_SOURCE_DIR) + "/reports/results/chen2021/convergence_timing.csv";
+  const auto t = gearval::parse_csv(gearval::read_file(path), path);
+  std::map<int, double> peak;
+  for (std::size_t i = 0; i < t.rows.size(); ++i) {
+    const int level = static_cast<int>(t.number(i, "level"));
+    peak[level] = std::max(peak[level], t.number(i, "max_rss_MB"));
+  }
+  REQUIRE(peak.size() == 5);
+  for (const auto& [level, mb] : peak) {
+    INFO("level " << level << ": study peak " << mb << " MB");
+    CHECK(gearval::fem::expected_peak_memory_mb(level) >= mb);
+    CHECK(gearval::fem::expected_peak_memory_mb(level) < mb + 1);
+  }
+  // Beyond the study: 1.9 times per level, the study's own growth (1.6-1.9).
+  CHECK(gearval::fem::expected_peak_memory_mb(5) == Approx(1.9 * gearval::fem::expected_peak_memory_mb(4)));
 }
