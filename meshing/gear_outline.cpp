@@ -21,6 +21,48 @@ double ramp(double t, double v, double dv) {
   return std::max(0.0, v * (3 * t2 - 2 * t3) + dv * (t3 - t2));
 }
 
+// The drive-side root curve (fillet or straight root, tooth frame) below a worn flank that
+// ends at depth h0 > 0 on the junction with it: offset inwards by a depth that falls C1 from h0
+// (slope dh_ds per metre of flank towards the tip) to zero over `length` of arc. The offset
+// direction turns from the flank's normal n0 at the junction to the curve's own, so the two
+// worn curves share the junction point. p0 is the junction's parameter, p1 the far end's.
+std::function<Point2(double)> worn_root_curve(std::function<Point2(double)> root, double p0,
+                                              double p1, const Point2& n0, double h0,
+                                              double dh_ds, double length) {
+  const double dp = 1e-7 * std::abs(p1 - p0);
+  auto normal = [root, dp](double p) {  // unit, sign fixed below
+    const Point2 a = root(p - dp), b = root(p + dp);
+    const double l = std::hypot(b[0] - a[0], b[1] - a[1]);
+    return Point2{(b[1] - a[1]) / l, (a[0] - b[0]) / l};
+  };
+  const Point2 m0 = normal(p0);
+  const double sign = m0[0] * n0[0] + m0[1] * n0[1] > 0 ? 1.0 : -1.0;
+  // Arc length from the junction, tabulated (trapezoid on 2000 chords) until past `length`.
+  std::vector<double> ps{p0}, ss{0.0};
+  const int n = 2000;
+  for (int i = 1; i <= n && ss.back() <= length; ++i) {
+    const double p = p0 + (p1 - p0) * i / n;
+    const Point2 a = root(ps.back()), b = root(p);
+    ss.push_back(ss.back() + std::hypot(b[0] - a[0], b[1] - a[1]));
+    ps.push_back(p);
+  }
+  if (ss.back() <= length) length = 0.5 * ss.back();  // a short root curve: taper over half
+  return [=](double p) {
+    const Point2 x = root(p);
+    const double u = (p - p0) / (p1 - p0);  // 0 at the junction, 1 at the far end
+    if (u >= (ps.back() - p0) / (p1 - p0)) return x;
+    const double t = std::max(0.0, u) * n;
+    const auto i = std::min(static_cast<std::size_t>(t), ps.size() - 2);
+    const double s = ss[i] + (ss[i + 1] - ss[i]) * (t - static_cast<double>(i));
+    if (s >= length) return x;
+    const double h = ramp(1 - s / length, h0, dh_ds * length), w = s / length;
+    const Point2 m = normal(p);
+    double nx = (1 - w) * n0[0] + w * sign * m[0], ny = (1 - w) * n0[1] + w * sign * m[1];
+    const double l = std::hypot(nx, ny);
+    return Point2{x[0] - h * nx / l, x[1] - h * ny / l};
+  };
+}
+
 // Samples of the involute between two rolls at uniform arc length of the healthy involute
 // (s = r_b xi^2 / 2), from `from` to `to` (either direction), end points exact.
 std::vector<double> involute_rolls(double from, double to, double rb, double spacing) {
@@ -117,7 +159,7 @@ Point2 place(const Point2& p, double angle, const Point2& centre) {
 
 FlankWearProfile::FlankWearProfile(const analytic::WearProfile* wear, double roll_lo,
                                    double roll_hi, double rb, double taper_length)
-    : wear_(wear) {
+    : wear_(wear), taper_length_(taper_length) {
   if (empty()) return;
   xi0_ = wear_->roll().front();
   xi1_ = wear_->roll().back();
@@ -396,7 +438,11 @@ GearOutline build_outline(const OutlineSpec& spec) {
         if (spec.end_corner_refine) out.corner_points.push_back(glob(drive_local(tp.involute_roll_min())));
       }
     }
-    // Upper fillet / straight root.
+    // Upper fillet / straight root. Wear left at the involute's lower end runs on into the first
+    // root curve: cut off at the junction it would leave a step of that depth, which the mesh
+    // resolves only as finely as its first element (a contact on the lip then stiffened with
+    // every level).
+    bool first_root = true;
     for (const auto& seg : half) {
       if (seg.kind != analytic::SegmentKind::fillet && seg.kind != analytic::SegmentKind::straight_root)
         continue;
@@ -405,13 +451,26 @@ GearOutline build_outline(const OutlineSpec& spec) {
       c.fine = fine;
       c.role = seg.kind == analytic::SegmentKind::fillet ? CurveRole::fillet : CurveRole::straight_root;
       if (surfaced) c.surface = fmt::format("{}_root_{}", spec.name, label);
+      std::function<Point2(double)> local;
       if (seg.kind == analytic::SegmentKind::fillet)
-        c.exact = [&tp, glob](double nu) { return glob(tp.fillet(nu)); };
+        local = [&tp](double nu) { return tp.fillet(nu); };
       else
-        c.exact = [&tp, glob](double x) { return glob(tp.straight_root(x)); };
+        local = [&tp](double x) { return tp.straight_root(x); };
+      const double xi_lo = tp.involute_roll_min();
+      const double h_lo = wear ? wear->depth(xi_lo) : 0.0;
+      bool worn_root = false;
+      if (first_root && h_lo > 0 && seg.param.size() > 1) {
+        const double dxi = 1e-6, ds = 0.5 * rb * ((xi_lo + dxi) * (xi_lo + dxi) - xi_lo * xi_lo);
+        const double dh_ds = (wear->depth(xi_lo + dxi) - h_lo) / ds;
+        worn_root = true;
+        local = worn_root_curve(local, seg.param.front(), seg.param.back(), tp.involute_normal(xi_lo),
+                                h_lo, dh_ds, wear->taper_length());
+      }
+      first_root = false;
+      c.exact = [local, glob](double p) { return glob(local(p)); };
       for (std::size_t i = 0; i < seg.points.size(); ++i) {
         c.params.push_back(seg.param[i]);
-        c.points.push_back(glob(seg.points[i]));
+        c.points.push_back(worn_root ? c.exact(seg.param[i]) : glob(seg.points[i]));
       }
       out.curves.push_back(std::move(c));
     }

@@ -43,7 +43,9 @@ struct GearOutline {
 
 // Wear depth along the normal of one flank, tapered smoothly (C1) to zero outside the tabulated
 // range so the worn curve has no step where the wear table starts (e.g. at the lowest point of
-// contact); held constant instead where the involute ends within a quarter taper length.
+// contact); held constant instead where the involute ends within a quarter taper length. Depth
+// left at the involute's lower end (held, or a table that starts in the undercut) is tapered to
+// zero along the root curve by build_outline.
 class FlankWearProfile {
  public:
   FlankWearProfile() = default;
@@ -54,10 +56,11 @@ class FlankWearProfile {
   double depth(double roll) const;  // [m]
   bool empty() const { return wear_ == nullptr || wear_->empty(); }
   double taper_lo() const { return taper_lo_; }  // roll where the lower taper starts
+  double taper_length() const { return taper_length_; }  // [m] of arc
 
  private:
   const analytic::WearProfile* wear_ = nullptr;
-  double xi0_ = 0, xi1_ = 0, taper_lo_ = 0, taper_hi_ = 0, h0_ = 0, h1_ = 0;
+  double xi0_ = 0, xi1_ = 0, taper_lo_ = 0, taper_hi_ = 0, h0_ = 0, h1_ = 0, taper_length_ = 0;
   bool hold_lo_ = false, hold_hi_ = false;
 };
 

@@ -1,10 +1,12 @@
 // Gear-pair meshes (meshing/gear_pair_mesh.h): element orientation and Jacobians, contact
 // surfaces against the meshing kinematics, drive-flank gaps, worn flank offsets, refinement
 // levels, determinism, and errors instead of crashes.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <set>
 
+#include "analytic/tooth_profile.h"
 #include "analytic/wear_state.h"
 #include "meshing/gear_outline.h"
 #include "meshing/gear_pair_mesh.h"
@@ -233,6 +235,76 @@ TEST_CASE("worn drive flank is offset by exactly the wear depth along the normal
                             w.wheel.depth(k.roll2(theta, cp.pair)) - gmin;
     CHECK(cp.gap == test::near(expected, 0, 0.1e-6));
   }
+}
+
+TEST_CASE("wear left at the involute start tapers into the fillet, with no step at the lip", "[mesh]") {
+  // The Table 1 pinion is undercut: its involute starts at roll 0.0592, above the lowest point of
+  // contact (0.0494), so a wear table from the contact start leaves depth at the junction with
+  // the fillet. Cut off there it was a step bridged by the first fillet element, and a contact on
+  // the lip stiffened with every level (model 0.9.0).
+  const analytic::GearPairParameters p = table1();
+  const Kinematics k(p);
+  std::vector<double> rp, dp, rw, dw;
+  for (int i = 0; i <= 40; ++i) {
+    rp.push_back(0.0494 + (k.tip1 - 0.0494) * i / 40.0);
+    dp.push_back(5e-6 * (1 - static_cast<double>(i) / 40.0));
+    rw.push_back(0.3 + (k.tip2 - 0.3) * i / 40.0);
+    dw.push_back(1e-6);
+  }
+  analytic::WearState w;
+  w.pinion = analytic::WearProfile(rp, dp);
+  w.wheel = analytic::WearProfile(rw, dw);
+  const analytic::ToothProfile tp(analytic::make_gear(p.teeth_pinion, p, p.bore_radius_pinion));
+  REQUIRE(tp.undercut());
+  const double xi0 = tp.involute_roll_min(), h0 = w.pinion.depth(xi0);
+  REQUIRE(xi0 > 0.055);
+  REQUIRE(h0 > 4e-6);
+  // Dense healthy fillet below the junction (tooth frame), for the distance of each node to it.
+  std::vector<Point2> fillet;
+  for (int i = 0; i <= 20000; ++i) fillet.push_back(tp.fillet(tp.fillet_nu_top() + 1.2 * i / 20000.0));
+  REQUIRE(std::hypot(fillet[0][0] - tp.involute(xi0)[0], fillet[0][1] - tp.involute(xi0)[1]) < 1e-9);
+  auto healthy_distance = [&](const Point2& q) {
+    double best = 1e9;
+    for (std::size_t i = 0; i + 1 < fillet.size(); ++i) {
+      const Point2 &a = fillet[i], &b = fillet[i + 1];
+      const double ux = b[0] - a[0], uy = b[1] - a[1], l2 = ux * ux + uy * uy;
+      const double t = std::clamp(((q[0] - a[0]) * ux + (q[1] - a[1]) * uy) / l2, 0.0, 1.0);
+      best = std::min(best, std::hypot(q[0] - a[0] - t * ux, q[1] - a[1] - t * uy));
+    }
+    return best;
+  };
+  const double theta = 0;  // pair 0 enters on the lip
+  const double taper = 0.1e-3;  // meshing's wear taper length [m of arc]
+  int near_lip = 0, beyond = 0;
+  for (int level : {0, 2}) {
+    MeshRequest rq = request(theta, ElementType::quad4, level);
+    rq.wear = &w;
+    const GearPairModel model = build_gear_pair_mesh(p, rq, "test");
+    const double alpha2 = pi / (2 * p.teeth_pinion) + inv(p.pressure_angle);
+    const double gamma = k.roll1(theta, 0) - p.pressure_angle - alpha2;
+    const Point2 x0 = tp.involute(xi0);
+    for (int id : surface_nodes(model.mesh, "pinion_root_0")) {
+      const Node& n = model.mesh.nodes[id - 1];
+      const double c = std::cos(-gamma), s = std::sin(-gamma);
+      const Point2 q{c * n.x - s * n.y, s * n.x + c * n.y};  // tooth frame
+      const double from_lip = std::hypot(q[0] - x0[0], q[1] - x0[1]);
+      if (from_lip > 1.2e-3) continue;
+      const double d = healthy_distance(q);
+      INFO("level " << level << ", node " << id << " " << from_lip * 1e6 << " um from the lip, "
+                    << d * 1e6 << " um inside the healthy fillet (h0 " << h0 * 1e6 << " um)");
+      CHECK(d <= 1.02 * h0);
+      if (from_lip < 0.25 * taper) {
+        CHECK(d > 0.5 * h0);  // the worn surface runs on from the flank: no step
+        ++near_lip;
+      }
+      if (from_lip > 1.1 * taper) {
+        CHECK(d < 1e-9);  // the taper ends: the healthy fillet
+        ++beyond;
+      }
+    }
+  }
+  CHECK(near_lip >= 2);
+  CHECK(beyond >= 4);
 }
 
 TEST_CASE("mesh levels refine systematically and reruns are identical", "[mesh]") {
