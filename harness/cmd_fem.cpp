@@ -431,6 +431,9 @@ void run_fem(const FemOptions& o) {
       c.name, fem::plane_name(c.fem.plane), fem::contact_name(fem::contact_formulation(c)),
       fem::load_control(c) == fem::LoadControl::rotation ? "rotation" : "torque", c.fem.penalty_factor,
       levels_text, c.operation.torque, o.jobs, c.fem.threads);
+  if (c.fem.centred_pass && fem::load_control(c) == fem::LoadControl::torque)
+    std::cerr << "gearval fem: warning: fem.centred_pass = true has no effect under torque control (it re-solves "
+                 "at interpolated rotations); k and k_t come from the torque steps\n";
   if (o.convergence) return convergence(c, o, study_levels, out);
 
   const std::vector<double> thetas = !o.theta.empty() ? o.theta

@@ -7,7 +7,8 @@
 # - surface-to-surface contact (the default; torque control cannot solve it: singular) solves
 #   under fem.load_control = auto and lands within the formulations' measured spread of the
 #   node-to-surface k (+0.04 / +0.20 % at chen2021's STP / DTP middles, level 1);
-# - torque control with surface-to-surface contact is refused before any solve (exit 2).
+# - torque control with surface-to-surface contact is refused before any solve (exit 2);
+# - fem.centred_pass under torque control (where it does nothing) draws a warning.
 set -euo pipefail
 gearval=$1 src=$2 work=$3 py=${4:-python3}
 rm -rf "$work" && mkdir -p "$work"
@@ -65,4 +66,10 @@ set -e
 grep -q "s2s_torque.toml: fem.load_control = \"torque\" with surface-to-surface contact" "$work/refused.log" ||
   { cat "$work/refused.log"; exit 1; }
 [[ ! -e "$work/refused/tvms_fem.csv" ]]
+# fem.centred_pass under torque control does nothing: said so (decks only, no solve needed).
+GEARVAL_CCX=/bin/true "$gearval" fem "$(variant n2s_torque_centred 'contact = "node_to_surface"' 'centred_pass = true')" \
+  --theta 0.1 --level 0 --cycles 0 --out "$work/torque_centred" > "$work/torque_centred.log" 2>&1 || true
+grep -q "warning: fem.centred_pass = true has no effect under torque control" "$work/torque_centred.log" ||
+  { echo "no warning for centred_pass under torque control"; cat "$work/torque_centred.log"; exit 1; }
+! grep -q "centred_pass" "$work/torque.log" || { echo "centred_pass warning without the key"; exit 1; }
 echo "load control: rotation = torque for node-to-surface; surface-to-surface solves under rotation control"
