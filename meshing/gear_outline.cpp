@@ -37,7 +37,7 @@ std::function<Point2(double)> worn_root_curve(std::function<Point2(double)> root
   };
   const Point2 m0 = normal(p0);
   const double sign = m0[0] * n0[0] + m0[1] * n0[1] > 0 ? 1.0 : -1.0;
-  // Arc length from the junction, tabulated (trapezoid on 2000 chords) until past `length`.
+  // Arc length from the junction as summed chords (2000 steps over the curve), until past `length`.
   std::vector<double> ps{p0}, ss{0.0};
   const int n = 2000;
   for (int i = 1; i <= n && ss.back() <= length; ++i) {
