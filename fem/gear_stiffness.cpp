@@ -258,7 +258,8 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       touching = touching || std::abs(p.gap) <= gap_tolerance;
     }
     if (p.in_contact && !p.on_flanks)
-      r.warnings.push_back(fmt::format("pair {}: kinematic contact point off the modelled involutes", p.pair));
+      r.warnings.push_back(fmt::format("pair {}: kinematic contact point off the modelled involutes (unloaded "
+                                       "surfaces {:+.3f} um apart)", p.pair, p.surface_gap * 1e6));
     r.pairs.push_back(pr);
   }
   if (edge_count == 0) throw InputError(fmt::format("{}: no drive-flank contact surfaces", rq.name));

@@ -215,7 +215,8 @@ void add_mesh_commands(CLI::App& app) {
         std::cout << fmt::format(", drive-flank gap {:+.3e} m (expected from wear {:+.3e} m)",
                                  p.gap, p.wear_gap);
       else if (p.in_contact)
-        std::cout << ", contact point off the modelled involutes (undercut)";
+        std::cout << fmt::format(", contact point off the modelled involutes (undercut), unloaded surfaces "
+                                 "{:+.3f} um apart", p.surface_gap * 1e6);
       std::cout << fmt::format("; surfaces {} ({} faces) / {} ({} faces)\n", p.pinion_surface,
                                model.mesh.surfaces.at(p.pinion_surface).size(), p.wheel_surface,
                                model.mesh.surfaces.at(p.wheel_surface).size());

@@ -145,6 +145,62 @@ Point2 project(const OutlineCurve& c, const Point2& p) {
   return c.exact(0.5 * (a + b));
 }
 
+// Smallest signed distance between the drive-side surfaces of pair j (flank, root and tip of
+// the pinion's and the wheel's tooth j), every node of one to every edge of the other, both ways.
+// An edge's outward side is away from its element's centroid; > 0 gap, < 0 overlap [m].
+double surface_gap(const Mesh& m, int j) {
+  struct Side {
+    std::vector<std::array<Point2, 2>> edges;
+    std::vector<Point2> outward;
+    std::set<int> nodes;
+  };
+  auto side = [&](const std::string& gear) {
+    Side s;
+    for (const char* part : {"flank", "root", "tip"}) {
+      const auto it = m.surfaces.find(fmt::format("{}_{}_{}", gear, part, j));
+      if (it == m.surfaces.end()) continue;
+      for (const Face& f : it->second) {
+        const Element& e = m.elements[f.element - 1];
+        const int nc = corners(e.type);
+        const int a = e.nodes[f.face - 1], b = e.nodes[f.face % nc];
+        const Point2 A{m.nodes[a - 1].x, m.nodes[a - 1].y}, B{m.nodes[b - 1].x, m.nodes[b - 1].y};
+        Point2 c{0, 0};
+        for (int k = 0; k < nc; ++k) c[0] += m.nodes[e.nodes[k] - 1].x / nc, c[1] += m.nodes[e.nodes[k] - 1].y / nc;
+        const double l = std::hypot(B[0] - A[0], B[1] - A[1]);
+        Point2 n{(B[1] - A[1]) / l, (A[0] - B[0]) / l};
+        if ((c[0] - A[0]) * n[0] + (c[1] - A[1]) * n[1] > 0) n = {-n[0], -n[1]};
+        s.edges.push_back({A, B});
+        s.outward.push_back(n);
+        s.nodes.insert({a, b});
+      }
+    }
+    return s;
+  };
+  const Side p = side("pinion"), w = side("wheel");
+  // Signed distance of node q to the nearest edge of `to`. The sign comes from that edge's
+  // outward normal, or, where the nearest point is a vertex shared by two edges, from the sum of
+  // both normals (one alone can misjudge a point beside a corner).
+  auto nearest = [&](const Point2& q, const Side& to) {
+    double best = std::numeric_limits<double>::max(), dx = 0, dy = 0, nx = 0, ny = 0;
+    for (std::size_t i = 0; i < to.edges.size(); ++i) {
+      const auto& [A, B] = to.edges[i];
+      const double ux = B[0] - A[0], uy = B[1] - A[1];
+      const double t = std::clamp(((q[0] - A[0]) * ux + (q[1] - A[1]) * uy) / (ux * ux + uy * uy), 0.0, 1.0);
+      const double ex = q[0] - A[0] - t * ux, ey = q[1] - A[1] - t * uy, d = std::hypot(ex, ey);
+      if (d < best - 1e-15) {
+        best = d, dx = ex, dy = ey, nx = to.outward[i][0], ny = to.outward[i][1];
+      } else if (d <= best + 1e-15) {
+        nx += to.outward[i][0], ny += to.outward[i][1];
+      }
+    }
+    return dx * nx + dy * ny < 0 ? -best : best;
+  };
+  double gap = std::numeric_limits<double>::max();
+  for (const auto& [from, to] : {std::pair{&p, &w}, std::pair{&w, &p}})
+    for (int n : from->nodes) gap = std::min(gap, nearest({m.nodes[n - 1].x, m.nodes[n - 1].y}, *to));
+  return gap == std::numeric_limits<double>::max() ? std::numeric_limits<double>::quiet_NaN() : gap;
+}
+
 struct GearMesh {
   std::vector<Node> nodes;
   std::vector<Element> elements;
@@ -606,6 +662,8 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
       throw ToolError(fmt::format("{}: contact surface {} or {} came back empty from Gmsh", context,
                                   cp.pinion_surface, cp.wheel_surface));
     cp.gap = std::numeric_limits<double>::quiet_NaN();
+    cp.surface_gap = std::numeric_limits<double>::quiet_NaN();
+    if (cp.in_contact && !cp.on_flanks) cp.surface_gap = surface_gap(m, cp.pair);
     if (!cp.on_flanks) continue;
     const double tp = ray_cast(m, m.surfaces[cp.pinion_surface], cp.contact_point, d);
     const double tw = ray_cast(m, m.surfaces[cp.wheel_surface], cp.contact_point, d);

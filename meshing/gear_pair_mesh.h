@@ -67,6 +67,10 @@ struct ContactPair {
   // The same gap on the exact (worn) curves [m]: 0 for healthy flanks and for the worn pair
   // that touches after the wear closure, the remaining wear gap for the other pair.
   double wear_gap = 0;
+  // Off the involutes (in_contact, !on_flanks): the smallest signed distance between the pair's
+  // drive-side surfaces (flank, root, tip of both teeth), node to edge both ways, > 0 gap [m];
+  // NaN otherwise. There is no kinematic point to aim at, so this is what shows a preload.
+  double surface_gap = 0;
 };
 
 struct MeshQuality {

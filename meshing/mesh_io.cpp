@@ -80,11 +80,11 @@ void write_plot_tables(const GearPairModel& model, const std::filesystem::path& 
     for (const Face& f : faces) sf.row().add(name).add(f.element).add(f.face);
   write_file_atomic(dir / "mesh_surfaces.csv", sf.str());
   CsvTable cp({"pair", "in_contact", "on_flanks", "x_m", "y_m", "roll_pinion", "roll_wheel",
-               "gap_m", "wear_gap_m", "pinion_surface", "wheel_surface"});
+               "gap_m", "wear_gap_m", "surface_gap_m", "pinion_surface", "wheel_surface"});
   for (const auto& p : model.pairs)
     cp.row().add(p.pair).add(p.in_contact ? 1 : 0).add(p.on_flanks ? 1 : 0).add(p.contact_point[0])
         .add(p.contact_point[1]).add(p.kinematics.roll_pinion).add(p.kinematics.roll_wheel)
-        .add(p.gap).add(p.wear_gap).add(p.pinion_surface).add(p.wheel_surface);
+        .add(p.gap).add(p.wear_gap).add(p.surface_gap).add(p.pinion_surface).add(p.wheel_surface);
   write_file_atomic(dir / "mesh_contact.csv", cp.str());
 }
 

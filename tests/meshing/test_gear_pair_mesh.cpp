@@ -238,6 +238,7 @@ TEST_CASE("worn drive flank is offset by exactly the wear depth along the normal
 }
 
 TEST_CASE("wear left at the involute start tapers into the fillet, with no step at the lip", "[mesh]") {
+  // Also: the lip pair (off the involutes) reports its unloaded surface gap.
   // The Table 1 pinion is undercut: its involute starts at roll 0.0592, above the lowest point of
   // contact (0.0494), so a wear table from the contact start leaves depth at the junction with
   // the fillet. Cut off there it was a step bridged by the first fillet element, and a contact on
@@ -280,6 +281,23 @@ TEST_CASE("wear left at the involute start tapers into the fillet, with no step 
     MeshRequest rq = request(theta, ElementType::quad4, level);
     rq.wear = &w;
     const GearPairModel model = build_gear_pair_mesh(p, rq, "test");
+    // The lip pair reports its unloaded surface gap: the wear there, less the closure (the
+    // leaving pair, on its flanks, touches); measured 2.4 um for chen2021's 2.8 um.
+    for (const auto& cp : model.pairs) {
+      INFO("level " << level << ", pair " << cp.pair << ", surface gap " << cp.surface_gap * 1e6 << " um");
+      if (cp.pair == 0) {
+        REQUIRE((cp.in_contact && !cp.on_flanks));
+        CHECK(cp.surface_gap > 0.5 * h0);
+        CHECK(cp.surface_gap < h0 + 0.5e-6);
+      } else {
+        CHECK(std::isnan(cp.surface_gap));
+      }
+    }
+    if (level == 0) {  // healthy: the lip pair touches (0.1 um, the chord of the wheel's tip corner)
+      const GearPairModel healthy = build_gear_pair_mesh(p, request(theta), "test");
+      CHECK(std::abs(healthy.pairs[1].surface_gap) < 0.3e-6);
+      CHECK(healthy.pairs[1].pair == 0);
+    }
     const double alpha2 = pi / (2 * p.teeth_pinion) + inv(p.pressure_angle);
     const double gamma = k.roll1(theta, 0) - p.pressure_angle - alpha2;
     const Point2 x0 = tp.involute(xi0);
