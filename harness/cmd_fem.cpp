@@ -423,6 +423,11 @@ void run_fem(const FemOptions& o) {
   study_levels.erase(std::unique(study_levels.begin(), study_levels.end()), study_levels.end());
   if (!o.from_solutions.empty() && !o.convergence)
     throw InputError("--from-solutions re-analyses a convergence study: add --convergence");
+  // The study solves the healthy pair; taking --cycles silently would pass a healthy GCI off as a worn one.
+  if (o.convergence && std::any_of(o.cycles.begin(), o.cycles.end(), [](double n) { return n != 0; }))
+    throw InputError("--convergence with --cycles: the study solves the healthy pair (for a worn state, solve its "
+                     "positions at each level with --cycles --level, analyse them with --from-solutions and give the "
+                     "result to gearval compare as convergence_levels_N<N>.csv)");
   const std::string levels_text =
       o.convergence ? fmt::format("levels {}", fmt::join(study_levels, ",")) : fmt::format("level {}", level);
   std::cout << fmt::format(

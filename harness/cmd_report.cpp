@@ -3,8 +3,9 @@
 // gearval gate DIR                 tolerance checks on DIR/comparison.csv, JUnit XML, exit 0/1
 //
 // compare reads, from DIR (or DIR/fem, DIR/wear: the campaign layout) unless given: tvms_fem.csv
-// (gearval fem), convergence.csv (gearval fem --convergence, optional: the FE uncertainty) and
-// wear_profile.csv (gearval wear, needed for N > 0).
+// (gearval fem), convergence.csv (gearval fem --convergence, optional: the FE uncertainty; also
+// convergence_levels_N<N>.csv, a study of worn state N) and wear_profile.csv (gearval wear, needed
+// for N > 0).
 // The analytical stiffness is evaluated exactly at each FE position (MeshStiffness / WornMesh),
 // never interpolated. It writes comparison.csv, comparison.json, comparison_points.csv (one row
 // per FE position), comparison_analytic.csv (dense analytical curves) and case_resolved.txt.
@@ -231,28 +232,47 @@ std::vector<Sentinel> read_convergence_levels(const fs::path& file) {
   return out;
 }
 
-// Sentinels of one wear state solved at mesh level `level`: the study of that N if there is one,
-// else the healthy one (same mesh density; stated in the output as gci_cycles). A level that is
+// Sentinels of one wear state solved at mesh level `level`. A study of that N (a cycles column,
+// or --state-convergence) gives its own sentinels; the healthy study (no cycles column, else its
+// N = 0 rows) covers the positions that study lacks, where the meshes are the same as healthy
+// ones or close to them. So a worn study of the few positions that wear changes most (the
+// worn STP->DTP switch) sharpens the band there without dropping it elsewhere. A level that is
 // the fine grid of a triplet takes gci_fine, the medium grid gci_medium; a study without level
-// columns is taken as it stands.
+// columns is taken as it stands. `used`: the N of the study used, as before state studies existed
+// (gci_cycles in the output); `n_own`: how many of the sentinels, first in the result, are the
+// state's own.
 std::vector<reports::GciSentinel> sentinels_for(const std::vector<Sentinel>& all, double cycles, long long level,
-                                                double& used) {
-  std::vector<reports::GciSentinel> out;
+                                                double period, double& used, std::size_t& n_own) {
+  auto gci_at_level = [level](const Sentinel& s) {
+    if (!s.level_fine || *s.level_fine == level) return s.gci_fine;
+    if (s.level_medium && *s.level_medium == level) return s.gci_medium;
+    return reports::not_a_number;
+  };
+  std::vector<reports::GciSentinel> own, out;
   used = reports::not_a_number;
-  std::vector<const Sentinel*> pick;
-  for (const auto& s : all)
-    if (!s.cycles || same_cycles(*s.cycles, cycles)) pick.push_back(&s);
-  if (pick.empty())
-    for (const auto& s : all)
-      if (s.cycles && same_cycles(*s.cycles, 0)) pick.push_back(&s);
-  for (const auto* s : pick) {
-    double g = reports::not_a_number;
-    if (!s->level_fine || *s->level_fine == level) g = s->gci_fine;
-    else if (s->level_medium && *s->level_medium == level) g = s->gci_medium;
-    if (std::isnan(g)) continue;
-    out.push_back({s->theta, s->zone, s->both_zones, g});
-    used = s->cycles ? *s->cycles : cycles;
+  for (const auto& s : all) {
+    const double g = gci_at_level(s);
+    if (s.cycles && same_cycles(*s.cycles, cycles) && !std::isnan(g))
+      own.push_back({s.theta, s.zone, s.both_zones, g});
   }
+  const bool general = std::any_of(all.begin(), all.end(), [](const Sentinel& s) { return !s.cycles; });
+  auto same_position = [period](double a, double b) {
+    const double d = std::fabs(std::fmod(a - b, period));
+    return std::min(d, period - d) <= 1e-9;
+  };
+  for (const auto& s : all) {
+    if (general ? s.cycles.has_value() : !(s.cycles && same_cycles(*s.cycles, 0))) continue;
+    if (s.cycles && same_cycles(*s.cycles, cycles)) continue;  // N = 0: already in `own`
+    const double g = gci_at_level(s);
+    if (std::isnan(g)) continue;
+    if (std::any_of(own.begin(), own.end(), [&](const reports::GciSentinel& o) { return same_position(o.theta, s.theta); }))
+      continue;
+    out.push_back({s.theta, s.zone, s.both_zones, g});
+    if (own.empty()) used = s.cycles ? *s.cycles : cycles;
+  }
+  if (!own.empty()) used = cycles;
+  n_own = own.size();
+  out.insert(out.begin(), own.begin(), own.end());
   return out;
 }
 
@@ -265,6 +285,7 @@ nlohmann::ordered_json num(double x) {
 struct CompareOptions {
   std::string case_file, out, fem, convergence, wear_profile, zones = "theory";
   std::string fe_stiffness = "secant";  // secant T / (r_b1^2 theta_1) or tangent dT / (r_b1^2 dtheta_1)
+  std::vector<std::string> state_convergence;  // N=FILE: a study of wear state N
   int points = 0;
 };
 
@@ -272,6 +293,52 @@ struct CompareOptions {
 fs::path locate(const fs::path& dir, const std::string& sub, const std::string& name) {
   if (!fs::exists(dir / name) && fs::exists(dir / sub / name)) return dir / sub / name;
   return dir / name;
+}
+
+// The studies of single wear states: DIR/convergence_levels_N<N>.csv and DIR/convergence_N<N>.csv
+// (found by name, so that a results directory reproduces its comparison), then each
+// --state-convergence N=FILE. A state with two studies is bad input.
+std::vector<std::pair<double, fs::path>> state_studies(const fs::path& dir, const std::vector<std::string>& given) {
+  std::vector<std::pair<double, fs::path>> out;
+  auto number = [](const std::string& t) -> std::optional<double> {
+    std::size_t used = 0;
+    try {
+      const double v = std::stod(t, &used);
+      if (used == t.size() && std::isfinite(v) && v > 0) return v;
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+  };
+  std::vector<fs::path> found;
+  if (fs::is_directory(dir))
+    for (const auto& e : fs::directory_iterator(dir)) found.push_back(e.path());
+  std::sort(found.begin(), found.end());
+  for (const auto& p : found) {
+    const std::string name = p.filename().string();
+    for (const std::string stem : {"convergence_levels_N", "convergence_N"}) {
+      if (name.rfind(stem, 0) != 0 || p.extension() != ".csv") continue;
+      const auto n = number(name.substr(stem.size(), name.size() - stem.size() - 4));
+      if (!n) throw InputError(fmt::format("{}: a state study's name must end in _N<pinion revolutions>.csv, N > 0 "
+                                           "(e.g. convergence_levels_N225000.csv)", p.string()));
+      out.emplace_back(*n, p);
+      break;
+    }
+  }
+  for (const auto& g : given) {
+    const auto eq = g.find('=');
+    const auto n = eq == std::string::npos ? std::nullopt : number(g.substr(0, eq));
+    if (!n) throw InputError(fmt::format("--state-convergence {}: expected N=FILE with N > 0 pinion revolutions "
+                                         "(the healthy study is --convergence)", g));
+    const fs::path file = g.substr(eq + 1);
+    if (!fs::exists(file)) throw InputError(fmt::format("--state-convergence {}: no such file", g));
+    out.emplace_back(*n, file);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (same_cycles(out[i].first, out[j].first))
+        throw InputError(fmt::format("{}: N = {:g} has a study already ({}); give each wear state one",
+                                     out[i].second.string(), out[i].first, out[j].second.string()));
+  return out;
 }
 
 void run_compare(const CompareOptions& o) {
@@ -293,11 +360,25 @@ void run_compare(const CompareOptions& o) {
   const bool per_level = o.convergence.empty() ? fs::exists(levels_file)
                                                : conv_file.filename() == "convergence_levels.csv";
   const fs::path gci_file = per_level && o.convergence.empty() ? levels_file : conv_file;
-  const auto sentinels = per_level ? read_convergence_levels(gci_file) : read_convergence(conv_file, pair);
+  auto sentinels = per_level ? read_convergence_levels(gci_file) : read_convergence(conv_file, pair);
+  std::vector<std::string> state_files;
+  for (const auto& [n, file] : state_studies(conv_file.parent_path().empty() ? fs::path(".") : conv_file.parent_path(), o.state_convergence)) {
+    auto more = file.filename().string().rfind("convergence_levels", 0) == 0 ? read_convergence_levels(file)
+                                                                            : read_convergence(file, pair);
+    for (auto& s : more) {
+      if (s.cycles && !same_cycles(*s.cycles, n))
+        throw InputError(fmt::format("{}: a row for N = {:g} in the study of N = {:g} (drop its cycles column or "
+                                     "name the file for its N)", file.string(), *s.cycles, n));
+      s.cycles = n;
+    }
+    sentinels.insert(sentinels.end(), more.begin(), more.end());
+    state_files.push_back(file.filename().string());
+  }
 
   // 1. One comparison per wear state present in the FE results.
   std::vector<reports::Comparison> results;
   std::vector<double> gci_cycles;
+  std::vector<std::size_t> own_sentinels;  // per state: sentinels from a study of that state
   std::vector<reports::FeUncertainty> gcis;
   std::vector<double> dense_means;  // uniform-grid analytical period mean [N/m]
   std::vector<std::vector<reports::GciSentinel>> state_sentinels;
@@ -328,14 +409,16 @@ void run_compare(const CompareOptions& o) {
       pts.push_back(p);
     }
     double used = 0;
+    std::size_t n_own = 0;
     const long long level = std::max_element(rows.begin(), rows.end(), [](const FeRow& a, const FeRow& b) {
                               return a.level < b.level;
                             })->level;
-    const auto near = sentinels_for(sentinels, cycles, level, used);
+    const auto near = sentinels_for(sentinels, cycles, level, period, used, n_own);
     const auto plain = reports::compare(pts, period, cycles, zones);
     const auto u = reports::uncertainty_for(near, plain, period);
     results.push_back(reports::compare(pts, period, cycles, zones, u));
     gci_cycles.push_back(used);
+    own_sentinels.push_back(n_own);
     gcis.push_back(u);
     state_sentinels.push_back(near);
     double sum = 0;
@@ -363,6 +446,7 @@ void run_compare(const CompareOptions& o) {
   js["zones"] = reports::to_string(zones);
   js["fe_stiffness"] = o.fe_stiffness;
   js["fe_uncertainty_file"] = fs::exists(gci_file) ? gci_file.filename().string() : std::string();
+  js["fe_state_uncertainty_files"] = state_files;
   js["definitions"] = {
       {"diff", "(k_analytic - k_fe) / k_fe at each FE position; analytical model evaluated exactly there"},
       {"max_diff_stp_pct", "max |diff| over FE positions in STP (zone classification: see 'zones')"},
@@ -417,9 +501,12 @@ void run_compare(const CompareOptions& o) {
     st["gci_pct"] = {{"at_max_stp", num(pct(gcis[s].stp))}, {"at_max_dtp", num(pct(gcis[s].dtp))},
                      {"worst", num(pct(gcis[s].period))}, {"from_cycles", num(gci_cycles[s])},
                      {"sentinels", nlohmann::ordered_json::array()}};
-    for (const auto& g : state_sentinels[s])
+    for (std::size_t k = 0; k < state_sentinels[s].size(); ++k) {
+      const auto& g = state_sentinels[s][k];
       st["gci_pct"]["sentinels"].push_back({{"theta_rad", g.theta}, {"zone", reports::to_string(g.zone)},
-                                            {"both_zones", g.both_zones}, {"gci_pct", pct(g.gci)}});
+                                            {"both_zones", g.both_zones}, {"gci_pct", pct(g.gci)},
+                                            {"study", k < own_sentinels[s] ? "this state" : "healthy"}});
+    }
     st["fe_check_failures"] = nlohmann::ordered_json::array();
     for (const auto& [th, msg] : failed_checks[s])
       st["fe_check_failures"].push_back({{"theta_rad", th}, {"checks", msg}});
@@ -471,6 +558,10 @@ void run_compare(const CompareOptions& o) {
                              cell(pct(r.diff_of_means), pct(r.u_mean), p ? std::optional<double>(p->mean) : std::nullopt),
                              pct(r.mean_of_diffs));
   }
+  for (std::size_t s = 0; s < results.size(); ++s)
+    if (own_sentinels[s] > 0)
+      std::cout << fmt::format("N = {:g}: the GCI at {} sentinel(s) from a study of this state, the rest from {}\n",
+                               results[s].cycles, own_sentinels[s], gci_file.filename().string());
 }
 
 std::string shell_quote(const std::string& s) {
@@ -557,6 +648,9 @@ void add_report_commands(CLI::App& app) {
   compare->add_option("--out", co.out, "results directory (inputs are read from it unless given)")->required();
   compare->add_option("--fem", co.fem, "FE sweep results (default DIR/tvms_fem.csv)");
   compare->add_option("--convergence", co.convergence, "FE convergence study (default DIR/convergence.csv, optional)");
+  compare->add_option("--state-convergence", co.state_convergence,
+                      "N=FILE: a convergence study of wear state N (its sentinels replace the healthy study's at "
+                      "their positions; also read from DIR/convergence_levels_N<N>.csv); repeatable");
   compare->add_option("--wear-profile", co.wear_profile, "worn profiles (default DIR/wear_profile.csv; needed for N > 0)");
   compare->add_option("--zones", co.zones, "STP/DTP classification of the max-difference metrics")
       ->check(CLI::IsMember({"theory", "fe"}));

@@ -283,7 +283,7 @@ def table2_rows(comp):
     return rows
 
 
-def table2_md(rows, zones, fe_stiffness="secant"):
+def table2_md(rows, zones, fe_stiffness="secant", state_studies=()):
     out = [f"| N | max diff STP [%] | paper | max diff DTP [%] | paper | mean diff (of period means) [%] | paper "
            f"| mean of pointwise diffs [%] | FE points (failed checks) |",
            "|---|---|---|---|---|---|---|---|---|"]
@@ -300,6 +300,9 @@ def table2_md(rows, zones, fe_stiffness="secant"):
     out.append(f"FE stiffness: **{fe_stiffness}** (`gearval compare --fe-stiffness secant|tangent`). "
                f"Zones for the maxima: **{zones}** (`gearval compare --zones theory|fe`). ± is the FE numerical "
                "uncertainty of each figure, |1 + d|·GCI of the nearest convergence sentinel (largest GCI for the means).")
+    if state_studies:
+        out[-1] += (" A worn state's own study (" + ", ".join(f"`{f}`" for f in state_studies) +
+                    ") gives the GCI at its sentinels; the healthy study gives it elsewhere.")
     return "\n".join(out)
 
 
@@ -435,7 +438,8 @@ def main():
 
     if comp:
         manifest["table2"] = table2_rows(comp)
-        t2 = table2_md(manifest["table2"], comp.get("zones", "theory"), comp.get("fe_stiffness", "secant"))
+        t2 = table2_md(manifest["table2"], comp.get("zones", "theory"), comp.get("fe_stiffness", "secant"),
+                       comp.get("fe_state_uncertainty_files", []))
         defs = "\n".join(f"- `{k}`: {v}" for k, v in comp.get("definitions", {}).items())
         case_name = comp.get("case", "?")
     else:

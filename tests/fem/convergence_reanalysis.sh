@@ -66,4 +66,7 @@ expect_input_error "another case's study" \
 expect_input_error "the GCI needs at least 3" \
   "$gearval" fem "$case_file" --convergence --levels 0,1 --from-solutions "$fixture/convergence_solutions.csv" \
   --out "$work/e4"
+expect_input_error "the study solves the healthy pair" \
+  "$gearval" fem "$case_file" --convergence --cycles 225000 --from-solutions "$fixture/convergence_solutions.csv" \
+  --out "$work/e5"
 echo "convergence re-analysis OK"

@@ -215,3 +215,52 @@ TEST_CASE("compare takes each level's GCI from convergence_levels.csv when it is
               dir / "compare2.log") == 0);
   CHECK(csv(dir / "comparison.csv").number(0, "gci_at_max_dtp_pct") == near(1.2, 1e-12));
 }
+
+TEST_CASE("compare takes a worn state's own study at its sentinels and the healthy study elsewhere", "[compare]") {
+  const fs::path dir = fs::temp_directory_path() / "gearval_test_reports_state_study";
+  fs::remove_all(dir);
+  fs::copy(fixtures / "chen2021_mini", dir, fs::copy_options::recursive);
+  const std::string compare = "compare " + (src / "cases/chen2021.toml").string() + " --out " + dir.string();
+  // A study of N = 2.25e5 at the DTP->STP switch only (level 1 of the fixture's sweep): 2 % there,
+  // where the healthy convergence.csv says 1.0 % (gci_medium).
+  const std::string worn = "sentinel,theta_rad,zone_theory,level,gci\n"
+                           "switch_dtp_to_stp,0.2160983776679909,DTP,1,0.02\n"
+                           "switch_dtp_to_stp,0.2160983776679909,DTP,2,0.001\n";
+  gearval::write_file_atomic(dir / "convergence_levels_N225000.csv", worn);
+  REQUIRE(run(compare, dir / "compare.log") == 0);
+  const auto t = csv(dir / "comparison.csv");
+  // N = 2.25e5: the DTP maximum (7.5 % at m = 195) is nearest that switch: the state's 2 %;
+  // the STP maximum (-2 % at m = 260) keeps the healthy stp_middle's 0.6 %; the worst is the 2 %.
+  CHECK(t.number(1, "gci_at_max_dtp_pct") == near(2.0, 1e-12));
+  CHECK(t.number(1, "u_max_diff_dtp_pct") == near(1.075 * 2.0, 1e-9));
+  CHECK(t.number(1, "gci_at_max_stp_pct") == near(0.6, 1e-12));
+  CHECK(t.number(1, "gci_worst_pct") == near(2.0, 1e-12));
+  // N = 0 is untouched: its DTP maximum at theta = 0 keeps the healthy switch's 1.2 %, worst 1.2 %.
+  CHECK(t.number(0, "gci_at_max_dtp_pct") == near(1.2, 1e-12));
+  CHECK(t.number(0, "gci_worst_pct") == near(1.2, 1e-12));
+  const std::string js = gearval::read_file(dir / "comparison.json");
+  CHECK(js.find("\"convergence_levels_N225000.csv\"") != std::string::npos);
+  CHECK(js.find("\"study\": \"this state\"") != std::string::npos);
+  CHECK(gearval::read_file(dir / "compare.log").find("N = 225000: the GCI at 1 sentinel(s) from a study of this state") !=
+        std::string::npos);
+
+  // The same study named on the command line gives the same table.
+  const std::string table = gearval::read_file(dir / "comparison.csv");
+  fs::rename(dir / "convergence_levels_N225000.csv", dir / "worn.csv");
+  REQUIRE(run(compare + " --state-convergence 225000=" + (dir / "worn.csv").string(), dir / "compare2.log") == 0);
+  CHECK(gearval::read_file(dir / "comparison.csv") == table);
+
+  // Bad uses: exit 2, one line naming the problem.
+  auto bad = [&](const std::string& extra, const std::string& msg) {
+    CAPTURE(extra);
+    REQUIRE(run(compare + " " + extra, dir / "bad.log") == 2);
+    CHECK(gearval::read_file(dir / "bad.log").find(msg) != std::string::npos);
+  };
+  bad("--state-convergence 0=" + (dir / "worn.csv").string(), "expected N=FILE with N > 0");
+  bad("--state-convergence 225000=" + (dir / "none.csv").string(), "no such file");
+  gearval::write_file_atomic(dir / "convergence_levels_N225000.csv", worn);
+  bad("--state-convergence 225000=" + (dir / "worn.csv").string(), "N = 225000 has a study already");
+  fs::remove(dir / "convergence_levels_N225000.csv");
+  gearval::write_file_atomic(dir / "convergence_levels_Nworn.csv", worn);
+  bad("", "must end in _N<pinion revolutions>.csv");
+}
