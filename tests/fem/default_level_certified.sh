@@ -7,12 +7,12 @@
 #   made: levels 0-3 in one run, level 4 solved apart and appended, 40 of 40) certifies level 3
 #   (0.842 %), the default since session 12, not level 1 (1.539 %, the load-extended sentinel
 #   before P) nor level 2 (1.054 %, the DTP middle): no warning and no note;
-#   chen2021_c025 (model 0.8.0, not redone: penalty factor 10, centred pass; s2s_study/: levels 0-3
-#   in one run, level 4 at six sentinels solved apart and appended, 38 of 40) certifies level 1
-#   (0.692 %) and level 2 (0.294 %), so the default level 3 gets the note that a coarser one is
+#   chen2021_c025 (model 0.10.0, session 14: levels 0-4 in one run, 40 of 40) certifies level 1
+#   (0.950 %, the STP middle), so the default level 3 (0.342 %) gets the note that a coarser one is
 #   certified.
-# History, surface-to-surface at penalty factor 10 (chen2021/penalty10_study/, model 0.8.0): level 1
-#   certified (0.855 %), but factor 10 was ~0.5 % soft at the sentinel before P at every level.
+# History, surface-to-surface at penalty factor 10 (<case>/penalty10_study/, model 0.8.0): level 1
+#   certified for chen2021 (0.855 %; but factor 10 was ~0.5 % soft at the sentinel before P at
+#   every level) and chen2021_c025 (0.692 %; level 4 at six sentinels, 38 of 40).
 # History, node-to-surface contact (n2s_study/, model 0.7.0, 40 of 40 each):
 #   chen2021_c025 certifies level 1 (0.982 %, before P) and level 2 (0.326 %);
 #   chen2021 certifies no level: the load-extended sentinel before P (the wheel tip corner on the
@@ -63,11 +63,20 @@ echo "chen2021, penalty factor 10 (model 0.8.0): level 1 certified (0.855 %)"
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 analyse "$src/cases/chen2021_c025.toml" "$study" c025
 expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 3)"
-expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.692 %"
-expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.294 %"
-expect "$work/c025.log" "level 4: largest GCI over 6 of 8 sentinels = 0.083 %"
+expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.950 %"
+expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.555 %"
+expect "$work/c025.log" "level 3: largest GCI over 8 of 8 sentinels = 0.342 %"
+expect "$work/c025.log" "level 4: largest GCI over 8 of 8 sentinels = 0.209 %"
 expect "$work/c025.err" "note: fem.level = 3 is certified, and so is the coarser level 1"
-echo "chen2021_c025 (model 0.8.0 study): level 1 certified (0.692 %), so the default level 3 is too"
+echo "chen2021_c025 (model 0.10.0 study): level 1 certified (0.950 %), so the default level 3 is too (0.342 %)"
+
+study=$src/reports/results/chen2021_c025/penalty10_study/convergence_solutions.csv
+analyse "$src/cases/chen2021_c025.toml" "$study" c025_f10
+expect "$work/c025_f10.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 3)"
+expect "$work/c025_f10.log" "level 1: largest GCI over 8 of 8 sentinels = 0.692 %"
+expect "$work/c025_f10.log" "level 2: largest GCI over 8 of 8 sentinels = 0.294 %"
+expect "$work/c025_f10.log" "level 4: largest GCI over 6 of 8 sentinels = 0.083 %"
+echo "chen2021_c025, penalty factor 10 (model 0.8.0): level 1 certified (0.692 %)"
 
 # History: the node-to-surface studies (model 0.7.0).
 study=$src/reports/results/chen2021_c025/n2s_study/convergence_solutions.csv
