@@ -65,13 +65,19 @@ int need_column(const CsvData& d, const std::string& name, const std::string& or
   return c;
 }
 
-double cell_number(const CsvData& d, std::size_t row, int col, const std::string& origin) {
-  const std::string& s = d.rows[row][static_cast<std::size_t>(col)];
+// The whole of `s` as a number, else nothing.
+std::optional<double> parse_real(const std::string& s) {
   char* end = nullptr;
   const double v = std::strtod(s.c_str(), &end);
-  if (s.empty() || *end != '\0')
-    throw InputError(fmt::format("{}:{}: {} = '{}' is not a number", origin, row + 2, d.columns[col], s));
+  if (s.empty() || *end != '\0') return std::nullopt;
   return v;
+}
+
+double cell_number(const CsvData& d, std::size_t row, int col, const std::string& origin) {
+  const std::string& s = d.rows[row][static_cast<std::size_t>(col)];
+  const auto v = parse_real(s);
+  if (!v) throw InputError(fmt::format("{}:{}: {} = '{}' is not a number", origin, row + 2, d.columns[col], s));
+  return *v;
 }
 
 Zone cell_zone(const CsvData& d, std::size_t row, int col, const std::string& origin) {
@@ -255,22 +261,24 @@ std::vector<reports::GciSentinel> sentinels_for(const std::vector<Sentinel>& all
     if (s.cycles && same_cycles(*s.cycles, cycles) && !std::isnan(g))
       own.push_back({s.theta, s.zone, s.both_zones, g});
   }
+  // The healthy study: rows without cycles if there are any (they apply to every state), else N = 0.
   const bool general = std::any_of(all.begin(), all.end(), [](const Sentinel& s) { return !s.cycles; });
+  auto healthy = [&](const Sentinel& s) {
+    return general ? !s.cycles : same_cycles(*s.cycles, 0) && !same_cycles(cycles, 0);  // N = 0: in `own`
+  };
   auto same_position = [period](double a, double b) {
     const double d = std::fabs(std::fmod(a - b, period));
     return std::min(d, period - d) <= 1e-9;
   };
   for (const auto& s : all) {
-    if (general ? s.cycles.has_value() : !(s.cycles && same_cycles(*s.cycles, 0))) continue;
-    if (s.cycles && same_cycles(*s.cycles, cycles)) continue;  // N = 0: already in `own`
     const double g = gci_at_level(s);
-    if (std::isnan(g)) continue;
+    if (!healthy(s) || std::isnan(g)) continue;
     if (std::any_of(own.begin(), own.end(), [&](const reports::GciSentinel& o) { return same_position(o.theta, s.theta); }))
       continue;
     out.push_back({s.theta, s.zone, s.both_zones, g});
-    if (own.empty()) used = s.cycles ? *s.cycles : cycles;
   }
-  if (!own.empty()) used = cycles;
+  if (!own.empty() || (general && !out.empty())) used = cycles;
+  else if (!out.empty()) used = 0;
   n_own = own.size();
   out.insert(out.begin(), own.begin(), own.end());
   return out;
@@ -300,14 +308,9 @@ fs::path locate(const fs::path& dir, const std::string& sub, const std::string& 
 // --state-convergence N=FILE. A state with two studies is bad input.
 std::vector<std::pair<double, fs::path>> state_studies(const fs::path& dir, const std::vector<std::string>& given) {
   std::vector<std::pair<double, fs::path>> out;
-  auto number = [](const std::string& t) -> std::optional<double> {
-    std::size_t used = 0;
-    try {
-      const double v = std::stod(t, &used);
-      if (used == t.size() && std::isfinite(v) && v > 0) return v;
-    } catch (const std::exception&) {
-    }
-    return std::nullopt;
+  auto number = [](const std::string& t) -> std::optional<double> {  // N > 0
+    const auto v = parse_real(t);
+    return v && std::isfinite(*v) && *v > 0 ? v : std::nullopt;
   };
   std::vector<fs::path> found;
   if (fs::is_directory(dir))

@@ -662,7 +662,6 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
       throw ToolError(fmt::format("{}: contact surface {} or {} came back empty from Gmsh", context,
                                   cp.pinion_surface, cp.wheel_surface));
     cp.gap = std::numeric_limits<double>::quiet_NaN();
-    cp.surface_gap = std::numeric_limits<double>::quiet_NaN();
     if (cp.in_contact && !cp.on_flanks) cp.surface_gap = surface_gap(m, cp.pair);
     if (!cp.on_flanks) continue;
     const double tp = ray_cast(m, m.surfaces[cp.pinion_surface], cp.contact_point, d);

@@ -27,6 +27,7 @@
 // quad-dominant: a few tri3/tri6 elements may remain (check Element::type per element).
 #pragma once
 #include <array>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -70,7 +71,7 @@ struct ContactPair {
   // Off the involutes (in_contact, !on_flanks): the smallest signed distance between the pair's
   // drive-side surfaces (flank, root, tip of both teeth), node to edge both ways, > 0 gap [m];
   // NaN otherwise. There is no kinematic point to aim at, so this is what shows a preload.
-  double surface_gap = 0;
+  double surface_gap = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct MeshQuality {
