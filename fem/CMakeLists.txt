@@ -6,9 +6,10 @@ add_library(gearval_fem
   structured_mesh.cpp
   selftest.cpp
   gci.cpp
+  condensed_contact.cpp
   gear_stiffness.cpp)
 add_library(gearval::fem ALIAS gearval_fem)
 target_include_directories(gearval_fem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gearval_fem
-  PUBLIC gearval::meshing gearval::case gearval::analytic gearval::util
+  PUBLIC gearval::meshing gearval::case gearval::analytic gearval::util Eigen3::Eigen
   PRIVATE gearval_warnings)

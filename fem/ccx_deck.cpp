@@ -58,6 +58,30 @@ void write_id_list(std::string& out, const std::vector<int>& ids) {
   }
 }
 
+
+// Elements grouped by type (one *ELEMENT card per type), all in ELSET EALL; body < 0: all bodies.
+void write_elements(std::string& o, const meshing::Mesh& mesh, Plane plane, int body) {
+  for (ElementType t : {ElementType::tri3, ElementType::quad4, ElementType::tri6, ElementType::quad8}) {
+    bool header = false;
+    for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+      const auto& e = mesh.elements[i];
+      if (e.type != t || (body >= 0 && e.body != body)) continue;
+      if (!header) o += fmt::format("*ELEMENT, TYPE={}, ELSET=EALL\n", element_name(t, plane)), header = true;
+      o += std::to_string(i + 1);
+      for (int k = 0; k < meshing::node_count(t); ++k) o += ", " + std::to_string(e.nodes[k]);
+      o += "\n";
+    }
+  }
+}
+
+// ccx's matrix storage (*FREQUENCY) requires a density; it does not enter the stiffness.
+void write_material(std::string& o, double E, double nu, double thickness, bool density) {
+  o += "*MATERIAL, NAME=STEEL\n";
+  if (density) o += "*DENSITY\n7.8e3\n";
+  o += "*ELASTIC\n" + real(E) + ", " + real(nu) + "\n";
+  o += "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n" + real(thickness) + "\n";
+}
+
 }  // namespace
 
 DeckInfo write_deck(const meshing::Mesh& mesh, const DeckSpec& spec) {
@@ -128,18 +152,7 @@ DeckInfo write_deck(const meshing::Mesh& mesh, const DeckSpec& spec) {
   o += fmt::format("*NODE, NSET=HUB_ROT\n{}, {}, {}, 0\n", info.rot_node, real(spec.hub.centre_x),
                    real(spec.hub.centre_y));
 
-  // Elements grouped by type (one *ELEMENT card per type), all in ELSET EALL.
-  for (ElementType t : {ElementType::tri3, ElementType::quad4, ElementType::tri6, ElementType::quad8}) {
-    bool header = false;
-    for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
-      const auto& e = mesh.elements[i];
-      if (e.type != t) continue;
-      if (!header) o += fmt::format("*ELEMENT, TYPE={}, ELSET=EALL\n", element_name(t, spec.plane)), header = true;
-      o += std::to_string(i + 1);
-      for (int k = 0; k < meshing::node_count(t); ++k) o += ", " + std::to_string(e.nodes[k]);
-      o += "\n";
-    }
-  }
+  write_elements(o, mesh, spec.plane, -1);
 
   std::set<std::string> sets_needed(spec.fixed_sets.begin(), spec.fixed_sets.end());
   sets_needed.insert(spec.symmetry_x_sets.begin(), spec.symmetry_x_sets.end());
@@ -157,8 +170,7 @@ DeckInfo write_deck(const meshing::Mesh& mesh, const DeckSpec& spec) {
     for (const auto& f : surface(name)) o += fmt::format("{}, S{}\n", f.element, f.face);
   }
 
-  o += "*MATERIAL, NAME=STEEL\n*ELASTIC\n" + real(spec.youngs_modulus) + ", " + real(spec.poisson_ratio) + "\n";
-  o += "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n" + real(spec.thickness) + "\n";
+  write_material(o, spec.youngs_modulus, spec.poisson_ratio, spec.thickness, false);
   o += fmt::format("*RIGID BODY, NSET={}, REF NODE={}, ROT NODE={}\n", spec.hub.node_set, info.ref_node,
                    info.rot_node);
 
@@ -206,6 +218,85 @@ DeckInfo write_deck(const meshing::Mesh& mesh, const DeckSpec& spec) {
     o += "*END STEP\n";
   }
   return info;
+}
+
+std::string write_body_deck(const meshing::Mesh& mesh, const BodyDeckSpec& spec) {
+  if (!(spec.thickness > 0) || !(spec.youngs_modulus > 0))
+    throw InputError(fmt::format("write_body_deck: thickness {} m and E {} Pa must be > 0", spec.thickness,
+                                 spec.youngs_modulus));
+  std::vector<char> in_body(mesh.nodes.size() + 1, 0);
+  std::size_t elements = 0;
+  for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+    const auto& e = mesh.elements[i];
+    if (e.body != spec.body) continue;
+    ++elements;
+    if (!(signed_area(mesh, e) > 0))
+      throw InputError(fmt::format("write_body_deck: element {} is clockwise or degenerate", i + 1));
+    for (int k = 0; k < meshing::node_count(e.type); ++k) in_body.at(e.nodes[k]) = 1;
+  }
+  if (elements == 0) throw InputError(fmt::format("write_body_deck: the mesh has no element of body {}", spec.body));
+  auto check_node = [&](int id, const char* what) {
+    if (id < 1 || id >= static_cast<int>(in_body.size()) || !in_body[id])
+      throw InputError(fmt::format("write_body_deck: {} node {} is not a node of body {}", what, id, spec.body));
+  };
+  std::vector<std::vector<int>> clamped;  // per clamp: its nodes on this body
+  std::set<int> fixed;
+  for (const auto& cl : spec.clamps) {
+    auto it = mesh.node_sets.find(cl.set);
+    if (it == mesh.node_sets.end() || it->second.empty())
+      throw InputError(fmt::format("write_body_deck: node set '{}' missing or empty", cl.set));
+    clamped.emplace_back();
+    for (int id : it->second)
+      if (id >= 1 && id < static_cast<int>(in_body.size()) && in_body[id]) clamped.back().push_back(id), fixed.insert(id);
+    if (clamped.back().empty())
+      throw InputError(fmt::format("write_body_deck: node set '{}' has no node on body {}", cl.set, spec.body));
+  }
+  if (fixed.empty()) throw InputError(fmt::format("write_body_deck: body {} is not clamped anywhere", spec.body));
+  std::string o;
+  o.reserve(64 * (mesh.nodes.size() + elements));
+  o += "** gearval CalculiX deck: " + spec.title + "\n";
+  o += "** Units: SI (m, N, Pa, N m, rad). 2-D model in z = 0, plane " + std::string(plane_name(spec.plane)) +
+       fmt::format(", thickness {} m; body {} alone, linear.\n", real(spec.thickness), spec.body);
+  o += "*NODE, NSET=NALL\n";
+  for (std::size_t i = 0; i < mesh.nodes.size(); ++i)
+    if (in_body[i + 1]) o += fmt::format("{}, {}, {}, 0\n", i + 1, real(mesh.nodes[i].x), real(mesh.nodes[i].y));
+  write_elements(o, mesh, spec.plane, spec.body);
+  for (std::size_t k = 0; k < clamped.size(); ++k) {
+    o += fmt::format("*NSET, NSET=CLAMP{}\n", k + 1);
+    write_id_list(o, clamped[k]);
+  }
+  o += "*NSET, NSET=FIXED\n";
+  write_id_list(o, std::vector<int>(fixed.begin(), fixed.end()));
+  if (!spec.displacement_nodes.empty()) {
+    for (int id : spec.displacement_nodes) check_node(id, "watched");
+    o += "*NSET, NSET=WATCH\n";
+    write_id_list(o, spec.displacement_nodes);
+  }
+  write_material(o, spec.youngs_modulus, spec.poisson_ratio, spec.thickness, spec.store_matrix);
+  // The stored matrix keeps the fixed nodes' rows (the caller clamps them and takes the
+  // reactions from them): ccx stores without factorising, so the free body is no problem.
+  if (!spec.store_matrix) {
+    o += "*BOUNDARY\n";
+    for (std::size_t k = 0; k < clamped.size(); ++k) {
+      const auto& cl = spec.clamps[k];
+      if (cl.x || cl.y) o += fmt::format("CLAMP{}, {}, {}\n", k + 1, cl.x ? 1 : 2, cl.y ? 2 : 1);
+    }
+  }
+  o += "*STEP\n";
+  if (spec.store_matrix) {
+    o += "*FREQUENCY, SOLVER=MATRIXSTORAGE\n1\n";
+  } else {
+    o += "*STATIC\n";
+    if (!spec.loads.empty()) o += "*CLOAD\n";
+    for (const auto& l : spec.loads) {
+      check_node(l.node, "loaded");
+      o += fmt::format("{}, 1, {}\n{}, 2, {}\n", l.node, real(l.fx), l.node, real(l.fy));
+    }
+    if (!spec.displacement_nodes.empty()) o += "*NODE PRINT, NSET=WATCH\nU\n";
+    o += "*NODE PRINT, NSET=FIXED, TOTALS=YES\nRF\n";
+  }
+  o += "*END STEP\n";
+  return o;
 }
 
 }  // namespace gearval::fem

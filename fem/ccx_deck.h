@@ -64,6 +64,32 @@ struct DeckInfo {
 // unused or a face number is out of range.
 DeckInfo write_deck(const meshing::Mesh& mesh, const DeckSpec& spec);
 
+// A linear deck of one body of the mesh (Element::body), for the condensed contact solver
+// (fem/condensed_contact.h): either the unconstrained stiffness matrix stored (*FREQUENCY,
+// SOLVER=MATRIXSTORAGE: job.sti, job.dof), or the clamps applied and one *STATIC step under nodal
+// loads with U printed for `displacement_nodes` (NSET WATCH) and RF (with totals) for the clamped
+// nodes (NSET FIXED). Node ids stay the mesh's.
+struct NodalLoad {
+  int node = 0;
+  double fx = 0, fy = 0;  // [N]
+};
+// Nodes of `set` (those of the deck's body; a set may span bodies) held in x and/or y.
+struct Clamp {
+  std::string set;
+  bool x = true, y = true;
+};
+struct BodyDeckSpec {
+  std::string title;
+  Plane plane = Plane::stress;
+  double thickness = 0, youngs_modulus = 0, poisson_ratio = 0;  // [m], [Pa], [-]
+  int body = 0;
+  std::vector<Clamp> clamps;
+  bool store_matrix = true;           // false: static step under `loads`
+  std::vector<NodalLoad> loads;
+  std::vector<int> displacement_nodes;  // printed as NSET=WATCH
+};
+std::string write_body_deck(const meshing::Mesh& mesh, const BodyDeckSpec& spec);
+
 // CalculiX element name for a mesh element type, e.g. quad4 + stress -> "CPS4".
 std::string element_name(meshing::ElementType t, Plane p);
 // Corner nodes (indices into Element::nodes) of edge S`face` (1-based), in element order, and the

@@ -20,6 +20,11 @@ enum class ContactExtent { involute, tooth };
 // pressing on the other gear's smooth flank instead of a master corner that slave nodes slip off.
 enum class SlaveChoice { tip_side, pinion, wheel };
 // Which levels a level's GCI comes from in the convergence study (fem/README.md, "Mesh convergence").
+// Who solves the contact: ccx (penalty contact inside its Newton loop, the reference up to
+// model 0.10.0), or gearval on ccx's stiffness matrices (fem/condensed_contact.h): exact
+// frictionless node-to-segment contact, one factorisation per gear instead of 55-97 Newton
+// iterations of the pair.
+enum class ContactSolver { ccx, condensed };
 enum class GciReference {
   finest_triplet,  // Roache's GCI of every level against the Richardson extrapolate of the three
                    // finest levels solved: u_L = Fs |k_L - k_ext| / k_L (the finest level's is its
@@ -33,6 +38,11 @@ struct FemSettings {
   // Surface-to-surface by default: with node-to-surface a sharp tip corner bearing on the other
   // flank (chen2021, load-extended DTP before P) drifts by -0.17 % per level and no level up to 4
   // certifies; S2S levels off there (fem/README.md, "Verdict on convergence, model 0.8.0").
+  ContactSolver contact_solver = ContactSolver::ccx;
+  // Condensed solver: ccx re-solves both gears under the final contact forces at every n-th
+  // position of a run (the first, n + 1-th, ...): a check of the matrix path, 7 s of a 20 s solve
+  // at level 3, and the same code for every position (fem/README.md, "Condensed contact").
+  int condensed_recheck_every = 8;
   bool contact_auto = false;  // true: formulation from the element order (fem.md §2) ...
   ContactFormulation contact = ContactFormulation::surface_to_surface;  // ... else this one
   ContactExtent contact_extent = ContactExtent::tooth;

@@ -15,6 +15,7 @@
 #include "fem/ccx_deck.h"
 #include "analytic/mesh_stiffness.h"
 #include "fem/ccx_runner.h"
+#include "fem/condensed_contact.h"
 #include "harness/case_file.h"
 #include "meshing/gear_pair_mesh.h"
 #include "util/atomic_file.h"
@@ -327,6 +328,51 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     spec.displacement_sets = {"coast_pinion", "coast_wheel"};
   }
 
+  const double rb = model.pinion_base_radius;
+  // What the checks read at the load "at T" (T_ref) and at the highest load (coast side).
+  struct Loaded {
+    double T_ref = 0;
+    std::vector<int> bore_ids;
+    std::vector<Point> bore_forces;   // wheel-bore reactions [N]
+    std::map<int, Point> coast_u;     // coast watch nodes [m]
+    bool torque_controlled = true;    // the wheel-bore moment about C1 is then a check
+  } loaded;
+  if (c.fem.contact_solver == ContactSolver::condensed) {
+    CondensedRequest cr;
+    cr.name = rq.name;
+    cr.dir = rq.dir;
+    cr.plane = c.fem.plane;
+    cr.thickness = c.gear.face_width;
+    cr.youngs_modulus = c.gear.youngs_modulus;
+    cr.poisson_ratio = c.gear.poisson_ratio;
+    cr.clamps = {std::vector<Clamp>{{"pinion_bore", true, true}}, std::vector<Clamp>{{"wheel_bore", true, true}}};
+    cr.mode.rotation = true;
+    cr.mode.centre = model.pinion_centre;
+    for (std::size_t i = 0; i < spec.contacts.size(); ++i)
+      cr.pairs.push_back({spec.contacts[i].slave, spec.contacts[i].master, r.pairs[i].slave == "wheel" ? 1 : 0});
+    cr.loads = {(1 - s) * T, T, (1 + s) * T};
+    cr.watch_nodes = coast_p;
+    cr.watch_nodes.insert(cr.watch_nodes.end(), coast_w_nodes.begin(), coast_w_nodes.end());
+    cr.threads = c.fem.threads;
+    cr.timeout_s = c.fem.timeout;
+    cr.keep_heap = c.fem.ccx_keep_heap;
+    cr.ccx_recheck = rq.ccx_recheck;
+    const CondensedResult cres = solve_condensed(mesh, cr);
+    r.nodes = static_cast<int>(mesh.nodes.size());
+    r.elements = static_cast<int>(mesh.elements.size());
+    r.penalty = std::numeric_limits<double>::infinity();  // exact contact
+    r.solve_s = cres.wall_s;
+    r.max_rss_kb = cres.max_rss_kb;
+    r.rotation_low = cres.states[0].amplitude;
+    r.rotation = cres.states[1].amplitude;
+    r.rotation_high = cres.states[2].amplitude;
+    r.k_tangent = 2 * s * T / (rb * rb * (r.rotation_high - r.rotation_low));
+    for (std::size_t i = 0; i < r.pairs.size(); ++i) r.pairs[i].force = cres.states[1].pair_force[i];
+    loaded.T_ref = T;
+    loaded.bore_ids = cres.support_ids;
+    for (const auto& f : cres.support_forces) loaded.bore_forces.push_back({f[0], f[1]});
+    for (const auto& [node, u] : cres.states[2].displacement) loaded.coast_u[node] = {u[0], u[1]};
+  } else {
   // 4. Deck: wheel bore fixed, pinion bore rigid with the torque (or a rotation) on its ROT node.
   const bool by_rotation = load_control(c) == LoadControl::rotation;
   spec.fixed_sets = {"wheel_bore"};
@@ -335,7 +381,6 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   spec.residual_ratio = c.fem.residual_ratio;
   spec.reaction_sets = {"wheel_bore"};
   spec.contact_output = true;
-  const double rb = model.pinion_base_radius;
   // Rotation control: the bracketing pass has steps at 1 + s (-4 ... 2) times a guess theta_g;
   // their torques must bracket (1 -/+ s) T, which a guess up to about 25 % too stiff or 5 % too
   // soft does. The guess is the analytical model's healthy stiffness, its DTP value at the nearer
@@ -531,74 +576,21 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     t_top = static_cast<double>(steps);
     tangent = true;
   }
-  if (!(r.rotation > 0))
-    throw ToolError(fmt::format("ccx job '{}': non-positive pinion rotation {} rad (log: {})", rq.name, r.rotation,
-                                (rq.dir / "stdout.txt").string()));
-  r.k_secant = T / (rb * rb * r.rotation);
   r.k_tangent = tangent ? 2 * s * T / (rb * rb * (r.rotation_high - r.rotation_low))
                         : std::numeric_limits<double>::quiet_NaN();
-  // Solver health: a contact solve can end a step on a wrong contact state without an error
-  // (seen: theta(0.9 T) = 1.9 theta(T) after 10 iterations). The rotation must grow with the load
-  // and the secant stiffness at (1 - s) T must be close to the one at T.
-  const double k_low = (1 - s) * T / (rb * rb * r.rotation_low);
-  if (!(r.rotation_low > 0 && r.rotation_low < r.rotation && (!tangent || r.rotation < r.rotation_high)) ||
-      std::abs(k_low / r.k_secant - 1) > 0.1)
-    r.check_failures.push_back(fmt::format(
-        "load steps inconsistent: theta1 = {:.6e} / {:.6e} / {:.6e} rad at {:.2f} / 1 / {:.2f} T", r.rotation_low,
-        r.rotation, r.rotation_high, 1 - s, 1 + s));
   const CcxRun& run = a.run;
-  const double F_ref = T_ref / rb;  // normal load of the step at T [N]
-
-  // 6. Checks: wheel-bore reaction along the line of action, magnitude T / r_b1.
-  const auto& tot = run.dat.find("total force", "WHEEL_BORE", t_ref)->values[0];
-  // The bore reaction balances the contact forces on the wheel: its component along -d must be
-  // T / r_b1 (pinion moment balance with involute normals along d). Its direction deviates where
-  // a tip corner carries load off the line of action (extended contact near the switches): that
-  // angle is reported, and only warned about.
-  r.reaction_error = (-tot[0] * dx - tot[1] * dy) / F_ref - 1;
-  r.reaction_angle = angle_between(-tot[0], -tot[1], dx, dy);
+  loaded.T_ref = T_ref;
+  loaded.torque_controlled = !by_rotation;
   {
     const auto& forces = *run.dat.find("forces", "WHEEL_BORE", t_ref);
-    double mz = 0;
-    for (std::size_t i = 0; i < forces.ids.size(); ++i) {
-      const Point p = P(forces.ids[i]);
-      mz += (p.x - model.wheel_centre[0]) * forces.values[i][1] - (p.y - model.wheel_centre[1]) * forces.values[i][0];
-    }
-    r.moment_error = mz / (T_ref * model.wheel_base_radius / rb) - 1;
+    loaded.bore_ids = forces.ids;
+    for (const auto& v : forces.values) loaded.bore_forces.push_back({v[0], v[1]});
   }
-  // Under torque control the wheel-bore moment about C1 must be -T (hub_torque): it tests the whole
-  // torque path (no leak through a spurious support). Under rotation control it *is* the torque.
-  if (by_rotation) {
-    r.torque_balance_error = std::numeric_limits<double>::quiet_NaN();
-  } else {
-    r.torque_balance_error = hub_torque(run, 2.0) / T - 1;
-    if (std::abs(r.torque_balance_error) > reaction_tolerance)
-      r.check_failures.push_back(
-          fmt::format("wheel-bore moment about the pinion centre {:+.3f} % off -T", 100 * r.torque_balance_error));
-  }
-  if (r.reaction_angle > 2 * reaction_tolerance)
-    r.warnings.push_back(fmt::format("wheel-bore reaction {:.2e} rad off the line of action", r.reaction_angle));
-  if (r.max_initial_gap > gap_tolerance)
-    r.check_failures.push_back(
-        fmt::format("initial drive-flank gap off its expected value by {:.3e} m > 0.1 um", r.max_initial_gap));
-  if (!touching) r.check_failures.push_back("no drive-flank pair touches in the initial geometry");
-
-  // Coast side under the highest load solved.
-  if (!coast_p.empty()) {
-    std::map<int, Point> u;
+  if (!coast_p.empty())
     for (const char* set : {"COAST_PINION", "COAST_WHEEL"}) {
       const auto& b = *run.dat.find("displacements", set, t_top);
-      for (std::size_t i = 0; i < b.ids.size(); ++i) u[b.ids[i]] = {b.values[i][0], b.values[i][1]};
+      for (std::size_t i = 0; i < b.ids.size(); ++i) loaded.coast_u[b.ids[i]] = {b.values[i][0], b.values[i][1]};
     }
-    r.coast_gap_loaded = coast_gap(u);
-    if (!(r.coast_gap_loaded > 0))
-      r.check_failures.push_back(fmt::format(
-          "pinion boundary off the drive flanks overlaps the wheel under load (gap {:.3e} m; {:.3e} m unloaded)",
-          r.coast_gap_loaded, r.coast_gap_initial));
-  } else {
-    r.coast_gap_loaded = std::numeric_limits<double>::quiet_NaN();
-  }
-
   // 7. Which pairs carry load at T: slave-side pressures times tributary lengths times b.
   const DatBlock& cs = *run.dat.find("contact stress", "", t_ref);
   if (s2s) {
@@ -641,6 +633,73 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       r.pairs[it->second].force += p * trib[it->second][node] * c.gear.face_width;
     }
   }
+  }  // ccx contact
+
+  if (!(r.rotation > 0))
+    throw ToolError(fmt::format("FE job '{}': non-positive pinion rotation {} rad (logs in {})", rq.name, r.rotation,
+                                rq.dir.string()));
+  r.k_secant = T / (rb * rb * r.rotation);
+  const bool tangent = std::isfinite(r.k_tangent);
+  // Solver health: a contact solve can end a step on a wrong contact state without an error
+  // (seen: theta(0.9 T) = 1.9 theta(T) after 10 iterations). The rotation must grow with the load
+  // and the secant stiffness at (1 - s) T must be close to the one at T.
+  const double k_low = (1 - s) * T / (rb * rb * r.rotation_low);
+  if (!(r.rotation_low > 0 && r.rotation_low < r.rotation && (!tangent || r.rotation < r.rotation_high)) ||
+      std::abs(k_low / r.k_secant - 1) > 0.1)
+    r.check_failures.push_back(fmt::format(
+        "load steps inconsistent: theta1 = {:.6e} / {:.6e} / {:.6e} rad at {:.2f} / 1 / {:.2f} T", r.rotation_low,
+        r.rotation, r.rotation_high, 1 - s, 1 + s));
+  const double T_ref = loaded.T_ref;
+  const double F_ref = T_ref / rb;  // normal load of the step at T [N]
+  // Moment of the wheel-bore reactions about a centre [N m]. About the pinion centre it is -T
+  // for any contact points and normals (the pinion's moment balance).
+  auto bore_moment = [&](const std::array<double, 2>& centre) {
+    double mz = 0;
+    for (std::size_t i = 0; i < loaded.bore_ids.size(); ++i) {
+      const Point p = P(loaded.bore_ids[i]);
+      mz += (p.x - centre[0]) * loaded.bore_forces[i].y - (p.y - centre[1]) * loaded.bore_forces[i].x;
+    }
+    return mz;
+  };
+
+  // 6. Checks: wheel-bore reaction along the line of action, magnitude T / r_b1.
+  Point tot;
+  for (const auto& f : loaded.bore_forces) tot.x += f.x, tot.y += f.y;
+  // The bore reaction balances the contact forces on the wheel: its component along -d must be
+  // T / r_b1 (pinion moment balance with involute normals along d). Its direction deviates where
+  // a tip corner carries load off the line of action (extended contact near the switches): that
+  // angle is reported, and only warned about.
+  r.reaction_error = (-tot.x * dx - tot.y * dy) / F_ref - 1;
+  r.reaction_angle = angle_between(-tot.x, -tot.y, dx, dy);
+  r.moment_error = bore_moment(model.wheel_centre) / (T_ref * model.wheel_base_radius / rb) - 1;
+  // Under torque control the wheel-bore moment about C1 must be -T: it tests the whole torque
+  // path (no leak through a spurious support). Under rotation control it *is* the torque.
+  if (!loaded.torque_controlled) {
+    r.torque_balance_error = std::numeric_limits<double>::quiet_NaN();
+  } else {
+    r.torque_balance_error = -bore_moment(model.pinion_centre) / T - 1;
+    if (std::abs(r.torque_balance_error) > reaction_tolerance)
+      r.check_failures.push_back(
+          fmt::format("wheel-bore moment about the pinion centre {:+.3f} % off -T", 100 * r.torque_balance_error));
+  }
+  if (r.reaction_angle > 2 * reaction_tolerance)
+    r.warnings.push_back(fmt::format("wheel-bore reaction {:.2e} rad off the line of action", r.reaction_angle));
+  if (r.max_initial_gap > gap_tolerance)
+    r.check_failures.push_back(
+        fmt::format("initial drive-flank gap off its expected value by {:.3e} m > 0.1 um", r.max_initial_gap));
+  if (!touching) r.check_failures.push_back("no drive-flank pair touches in the initial geometry");
+
+  // Coast side under the highest load solved.
+  if (!coast_p.empty()) {
+    r.coast_gap_loaded = coast_gap(loaded.coast_u);
+    if (!(r.coast_gap_loaded > 0))
+      r.check_failures.push_back(fmt::format(
+          "pinion boundary off the drive flanks overlaps the wheel under load (gap {:.3e} m; {:.3e} m unloaded)",
+          r.coast_gap_loaded, r.coast_gap_initial));
+  } else {
+    r.coast_gap_loaded = std::numeric_limits<double>::quiet_NaN();
+  }
+
   for (const auto& p : r.pairs)
     if (p.force > loaded_fraction * F_ref) ++r.loaded_pairs;
   const bool off_path = loaded_contact_off_involutes(r.pairs, F_ref);

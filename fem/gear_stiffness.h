@@ -49,6 +49,7 @@ struct PositionRequest {
   double cycles = 0;                          // label of the wear state [pinion revolutions]
   const analytic::WearState* wear = nullptr;  // nullptr = healthy
   int level = 2;                              // mesh level (fem.level)
+  bool ccx_recheck = true;  // fem.contact_solver = condensed: ccx re-solves both gears as a check
 };
 
 struct PairResult {

@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <map>
 
 #include "fem/ccx_runner.h"
+#include "fem/condensed_contact.h"
 #include "fem/structured_mesh.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
@@ -23,6 +25,32 @@ double moment_of(const DatBlock& forces, const meshing::Mesh& m, double cx, doub
   }
   return mz;
 }
+// Least squares of p^2 = A - B x^2 over the well-loaded samples (x, p) (the edge node of a
+// discretised contact carries a partial, unrepresentative pressure), and Hertz's values for P.
+void fit_hertz(const std::vector<std::pair<double, double>>& xp, double radius, double youngs_modulus,
+               double poisson_ratio, HertzResult& r) {
+  for (const auto& [x, p] : xp) r.max_nodal_pressure = std::max(r.max_nodal_pressure, p);
+  double s1 = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& [x, p] : xp) {
+    if (p < 0.3 * r.max_nodal_pressure) continue;
+    const double u = x * x, v = p * p;
+    s1 += 1, sx += u, sy += v, sxx += u * u, sxy += u * v;
+    ++r.contact_nodes;
+  }
+  if (r.contact_nodes < 4) throw ToolError(fmt::format("hertz: only {} loaded contact nodes", r.contact_nodes));
+  const double slope = (s1 * sxy - sx * sy) / (s1 * sxx - sx * sx);
+  const double icept = (sy - slope * sx) / s1;
+  r.peak_pressure = std::sqrt(icept);
+  r.half_width = std::sqrt(icept / -slope);
+  r.exact_half_width = std::sqrt(8 * r.load_per_length * radius * (1 - poisson_ratio * poisson_ratio) /
+                                 (pi * youngs_modulus));
+  r.exact_peak_pressure = 2 * r.load_per_length / (pi * r.exact_half_width);
+}
+
+// Bodies 30 R / 100 wide and deep: large against the contact half-width (~0.1 R / 10 here), so
+// the half-space assumption of Hertz holds to well below the 3 % test tolerance.
+constexpr double hertz_body_size = 0.3, hertz_thickness = 1e-3;
+
 }  // namespace
 
 AnnulusResult annulus_torsion(const std::filesystem::path& dir, double a, double b, double t, double torque,
@@ -62,9 +90,7 @@ AnnulusResult annulus_torsion(const std::filesystem::path& dir, double a, double
 HertzResult hertz_line_contact(const std::filesystem::path& dir, double radius, double approach,
                                double youngs_modulus, double poisson_ratio, double size_at_contact,
                                double penalty_factor, ContactFormulation contact) {
-  // Bodies 30 R / 100 wide and deep: large against the contact half-width (~0.1 R / 10 here), so
-  // the half-space assumption of Hertz holds to well below the 3 % test tolerance.
-  const double width = 0.3 * radius, height = 0.3 * radius, t = 1e-3;
+  const double width = hertz_body_size * radius, height = hertz_body_size * radius, t = hertz_thickness;
   const meshing::Mesh mesh = hertz_mesh(radius, width, height, size_at_contact, 60, 40);
   DeckSpec spec;
   spec.title = fmt::format("Hertz line contact self-test R={} approach={}", radius, approach);
@@ -123,25 +149,53 @@ HertzResult hertz_line_contact(const std::filesystem::path& dir, double radius, 
       x = mesh.nodes.at(id - 1).x;
     }
     if (p > 0) xp.push_back({x, p});
-    r.max_nodal_pressure = std::max(r.max_nodal_pressure, p);
   }
-  // Least squares of p^2 = A - B x^2 over the well-loaded nodes (the edge node of a discretised
-  // contact carries a partial, unrepresentative pressure).
-  double s1 = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (const auto& [x, p] : xp) {
-    if (p < 0.3 * r.max_nodal_pressure) continue;
-    const double u = x * x, v = p * p;
-    s1 += 1, sx += u, sy += v, sxx += u * u, sxy += u * v;
-    ++r.contact_nodes;
+  fit_hertz(xp, radius, youngs_modulus, poisson_ratio, r);
+  return r;
+}
+
+HertzResult hertz_line_contact_condensed(const std::filesystem::path& dir, double radius, double load_per_length,
+                                         double youngs_modulus, double poisson_ratio, double size_at_contact) {
+  const double width = hertz_body_size * radius, height = hertz_body_size * radius, t = hertz_thickness;
+  const meshing::Mesh mesh = hertz_mesh(radius, width, height, size_at_contact, 60, 40);
+  CondensedRequest rq;
+  rq.name = "hertz (condensed)";
+  rq.dir = dir;
+  rq.plane = Plane::strain;
+  rq.thickness = t;
+  rq.youngs_modulus = youngs_modulus;
+  rq.poisson_ratio = poisson_ratio;
+  rq.body_names = {"cylinder", "block"};
+  rq.clamps = {std::vector<Clamp>{{"top", true, true}, {"symmetry", true, false}},
+               std::vector<Clamp>{{"bottom", true, true}, {"symmetry", true, false}}};
+  rq.mode.rotation = false;
+  rq.mode.direction = {0.0, -1.0};
+  rq.pairs = {{"cylinder", "flat", 0}};
+  rq.loads = {0.5 * load_per_length * t};  // half model
+  rq.timeout_s = 300;
+  const CondensedResult c = solve_condensed(mesh, rq);
+
+  HertzResult r;
+  for (const auto& f : c.support_forces) r.load_per_length += 2 * f[1] / t;  // RF: the support on the block
+  // Pressure at a slave node: its force over its tributary length (half an edge on either side).
+  std::map<int, double> trib;
+  for (const auto& f : mesh.surfaces.at("cylinder")) {
+    const auto& e = mesh.elements.at(f.element - 1);
+    const auto en = edge_nodes(e.type, f.face);
+    const auto &A = mesh.nodes.at(e.nodes[en.a] - 1), &B = mesh.nodes.at(e.nodes[en.b] - 1);
+    const double L = std::hypot(B.x - A.x, B.y - A.y);
+    trib[e.nodes[en.a]] += L / 2, trib[e.nodes[en.b]] += L / 2;
   }
-  if (r.contact_nodes < 4) throw ToolError(fmt::format("hertz: only {} loaded contact nodes", r.contact_nodes));
-  const double slope = (s1 * sxy - sx * sy) / (s1 * sxx - sx * sx);
-  const double icept = (sy - slope * sx) / s1;
-  r.peak_pressure = std::sqrt(icept);
-  r.half_width = std::sqrt(icept / -slope);
-  r.exact_half_width = std::sqrt(8 * r.load_per_length * radius * (1 - poisson_ratio * poisson_ratio) /
-                                 (pi * youngs_modulus));
-  r.exact_peak_pressure = 2 * r.load_per_length / (pi * r.exact_half_width);
+  std::map<double, int> node_at_x;
+  for (const auto& [id, L] : trib) node_at_x[mesh.nodes.at(id - 1).x] = id;
+  const auto& st = c.states.at(0);
+  std::vector<std::pair<double, double>> xp;
+  for (std::size_t i = 0; i < st.force.size(); ++i) {
+    if (!(st.force[i] > 0)) continue;
+    const double x = st.position[i][0];
+    xp.push_back({x, st.force[i] / (trib.at(node_at_x.at(x)) * t)});
+  }
+  fit_hertz(xp, radius, youngs_modulus, poisson_ratio, r);
   return r;
 }
 

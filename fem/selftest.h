@@ -35,5 +35,10 @@ struct HertzResult {
 HertzResult hertz_line_contact(const std::filesystem::path& dir, double radius, double approach,
                                double youngs_modulus, double poisson_ratio, double size_at_contact,
                                double penalty_factor, ContactFormulation contact);
+// The same contact through the condensed solver (fem/condensed_contact.h): the cylinder's top is
+// the rigid body pushed down by the force per unit length P [N/m] (exact contact, no penalty);
+// ccx re-solves both bodies as a check. P in the result comes from the block's reactions.
+HertzResult hertz_line_contact_condensed(const std::filesystem::path& dir, double radius, double load_per_length,
+                                         double youngs_modulus, double poisson_ratio, double size_at_contact);
 
 }  // namespace gearval::fem

@@ -262,6 +262,18 @@ std::vector<CaseKey> build_schema() {
                          c.fem.contact = v == "surface_to_surface" ? ContactFormulation::surface_to_surface
                                                                    : ContactFormulation::node_to_surface;
                        }));
+    s.push_back(choice("fem.contact_solver", "ccx",
+                       "who solves the flank contact: ccx (penalty contact in ccx's Newton loop, fem.contact "
+                       "and fem.load_control apply) or condensed (ccx's stiffness matrix of each gear, exact "
+                       "frictionless node-to-segment contact solved by gearval, re-checked by ccx)",
+                       {"ccx", "condensed"}, [](Case& c, const std::string& v) {
+                         c.fem.contact_solver = v == "ccx" ? fem::ContactSolver::ccx : fem::ContactSolver::condensed;
+                       }));
+    s.push_back(integer("fem.condensed_recheck_every", 8,
+                        "with fem.contact_solver = condensed: ccx re-solves both gears under the final contact "
+                        "forces at every n-th position of a run (1 = all), a check of the matrix path", 1, 100000,
+                        [](Case& c, long long v) { c.fem.condensed_recheck_every = static_cast<int>(v); }));
+    s.back().min_exclusive = false;
     s.push_back(choice("fem.load_control", "auto",
                        "pinion hub load: auto (torque for node_to_surface, rotation for surface_to_surface "
                        "contact), torque T, or rotation (prescribed rotations bracketing T; torque from the "

@@ -96,6 +96,7 @@ std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, co
       rq.cycles = t.cycles;
       rq.wear = t.wear;
       rq.level = t.level;
+      rq.ccx_recheck = i % static_cast<std::size_t>(std::max(1, c.fem.condensed_recheck_every)) == 0;
       try {
         o.result = fem::solve_position(c, rq);
         o.ok = true;
@@ -430,13 +431,19 @@ void run_fem(const FemOptions& o) {
                      "result to gearval compare as convergence_levels_N<N>.csv)");
   const std::string levels_text =
       o.convergence ? fmt::format("levels {}", fmt::join(study_levels, ",")) : fmt::format("level {}", level);
-  std::cout << fmt::format(
-      "gearval fem {}: plane {}, contact {} ({} control), penalty {} E/h, {}, T = {} N m, {} job(s), {} thread(s) "
-      "each\n",
-      c.name, fem::plane_name(c.fem.plane), fem::contact_name(fem::contact_formulation(c)),
-      fem::load_control(c) == fem::LoadControl::rotation ? "rotation" : "torque", c.fem.penalty_factor,
-      levels_text, c.operation.torque, o.jobs, c.fem.threads);
-  if (c.fem.centred_pass && fem::load_control(c) == fem::LoadControl::torque)
+  const bool condensed = c.fem.contact_solver == fem::ContactSolver::condensed;
+  const std::string contact_text =
+      condensed ? std::string("condensed (exact node-to-segment contact on ccx's gear stiffness matrices, torque T)")
+                : fmt::format("{} ({} control), penalty {} E/h", fem::contact_name(fem::contact_formulation(c)),
+                              fem::load_control(c) == fem::LoadControl::rotation ? "rotation" : "torque",
+                              c.fem.penalty_factor);
+  std::cout << fmt::format("gearval fem {}: plane {}, contact {}, {}, T = {} N m, {} job(s), {} thread(s) each\n",
+                           c.name, fem::plane_name(c.fem.plane), contact_text, levels_text, c.operation.torque, o.jobs,
+                           c.fem.threads);
+  if (condensed && (o.penalty_factor > 0 || c.fem.centred_pass))
+    std::cerr << "gearval fem: warning: fem.contact_solver = \"condensed\" solves the contact exactly: the penalty "
+                 "factor and fem.centred_pass have no effect\n";
+  if (!condensed && c.fem.centred_pass && fem::load_control(c) == fem::LoadControl::torque)
     std::cerr << "gearval fem: warning: fem.centred_pass = true has no effect under torque control (it re-solves "
                  "at interpolated rotations); k and k_t come from the torque steps\n";
   if (o.convergence) return convergence(c, o, study_levels, out);

@@ -1,5 +1,5 @@
 gearval_add_test(NAME test_fem_unit
-  SOURCES test_ccx_output.cpp test_ccx_deck.cpp test_ccx_runner.cpp test_gci.cpp test_contact_setup.cpp
+  SOURCES test_ccx_output.cpp test_ccx_deck.cpp test_ccx_runner.cpp test_gci.cpp test_contact_setup.cpp test_condensed_contact.cpp
   LIBS gearval::fem LABELS unit)
 gearval_add_test(NAME test_fem_selftest
   SOURCES test_selftest.cpp

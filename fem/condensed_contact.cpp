@@ -1,0 +1,565 @@
+#include "fem/condensed_contact.h"
+
+#include <fmt/format.h>
+
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <stdexcept>
+
+#include "fem/ccx_deck.h"
+#include "fem/ccx_runner.h"
+#include "util/atomic_file.h"
+#include "util/error.h"
+
+namespace gearval::fem {
+
+// ---------------------------------------------------------------------------------------------
+// QP: min 1/2 l'Al + g0'l, l >= 0, -a'l = T. The working set holds the bounds l_i = 0; the free
+// set F the others. Each iteration solves the equality problem on F (KKT system with theta), and
+// either steps to it (dropping a bound that blocks) or, at its solution, frees the constraint
+// with the most negative gap (the bound's multiplier). Gaps are in metres: tolerances 1e-13 m
+// (a thousandth of an atom) and 1e-9 of the torque-carrying force.
+ContactQpResult solve_contact_qp(const Eigen::MatrixXd& A, const Eigen::VectorXd& g0, const Eigen::VectorXd& a,
+                                 double torque) {
+  const Eigen::Index m = g0.size();
+  if (A.rows() != m || A.cols() != m || a.size() != m || !(torque > 0))
+    throw std::invalid_argument("solve_contact_qp: inconsistent sizes or torque <= 0");
+  Eigen::Index start = -1;
+  for (Eigen::Index i = 0; i < m; ++i)
+    if (a[i] < 0 && (start < 0 || g0[i] < g0[start])) start = i;
+  if (start < 0) throw std::runtime_error("contact QP: no candidate constraint can carry the pinion torque");
+  ContactQpResult r;
+  r.force = Eigen::VectorXd::Zero(m);
+  r.force[start] = -torque / a[start];
+  std::vector<char> free(m, 0);
+  free[start] = 1;
+  const double gap_tol = 1e-13, force_tol = 1e-9 * r.force[start];
+  const int max_iterations = 20 * static_cast<int>(m) + 100;
+  for (r.iterations = 1; r.iterations <= max_iterations; ++r.iterations) {
+    std::vector<Eigen::Index> F;
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (free[i]) F.push_back(i);
+    const Eigen::Index n = static_cast<Eigen::Index>(F.size());
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 1, n + 1);
+    Eigen::VectorXd rhs(n + 1);
+    for (Eigen::Index p = 0; p < n; ++p) {
+      for (Eigen::Index q = 0; q < n; ++q) K(p, q) = A(F[p], F[q]);
+      K(p, n) = K(n, p) = a[F[p]];
+      rhs[p] = -g0[F[p]];
+    }
+    rhs[n] = -torque;
+    const Eigen::VectorXd x = K.partialPivLu().solve(rhs);
+    if (!x.allFinite()) throw std::runtime_error("contact QP: singular equality system");
+    // Step towards the equality solution; the first bound it would cross blocks.
+    double alpha = 1;
+    Eigen::Index block = -1;
+    for (Eigen::Index p = 0; p < n; ++p) {
+      const double l = r.force[F[p]], target = x[p];
+      if (target < 0 && l - target > 0) {
+        const double t = l / (l - target);
+        if (t < alpha) alpha = t, block = F[p];
+      }
+    }
+    for (Eigen::Index p = 0; p < n; ++p) r.force[F[p]] += alpha * (x[p] - r.force[F[p]]);
+    r.rotation = x[n];
+    if (block >= 0) {
+      r.force[block] = 0;
+      free[block] = 0;
+      for (Eigen::Index p = 0; p < n; ++p)
+        if (r.force[F[p]] <= force_tol) r.force[F[p]] = 0, free[F[p]] = 0;
+      continue;
+    }
+    r.gap = A * r.force + g0 + r.rotation * a;
+    Eigen::Index enter = -1;
+    for (Eigen::Index i = 0; i < m; ++i)
+      if (!free[i] && r.gap[i] < -gap_tol && (enter < 0 || r.gap[i] < r.gap[enter])) enter = i;
+    if (enter < 0) {
+      for (Eigen::Index i = 0; i < m; ++i)
+        if (free[i]) r.gap[i] = 0;
+      return r;
+    }
+    free[enter] = 1;
+  }
+  throw std::runtime_error(fmt::format("contact QP: no convergence in {} iterations", max_iterations));
+}
+
+// ---------------------------------------------------------------------------------------------
+StoredStiffness parse_stored_stiffness(const std::string& sti, const std::string& dof, const std::string& where) {
+  StoredStiffness s;
+  std::size_t pos = 0, line = 0;
+  auto next_line = [](const std::string& t, std::size_t& p) {
+    const std::size_t e = t.find('\n', p);
+    std::string l = t.substr(p, e == std::string::npos ? std::string::npos : e - p);
+    p = e == std::string::npos ? t.size() : e + 1;
+    return l;
+  };
+  while (pos < dof.size()) {
+    const std::string l = next_line(dof, pos);
+    ++line;
+    if (l.find_first_not_of(" \t\r") == std::string::npos) continue;
+    int node = 0, d = 0;
+    char tail = 0;
+    if (std::sscanf(l.c_str(), " %d.%d %c", &node, &d, &tail) != 2 || node < 1 || d < 1 || d > 3)
+      throw InputError(fmt::format("{}.dof line {}: expected 'node.dof', got '{}'", where, line, l));
+    s.dofs.push_back({node, d});
+  }
+  const long n = static_cast<long>(s.dofs.size());
+  if (n == 0) throw InputError(fmt::format("{}.dof: no degrees of freedom", where));
+  pos = 0, line = 0;
+  std::vector<char> diagonal(n, 0);
+  while (pos < sti.size()) {
+    const std::string l = next_line(sti, pos);
+    ++line;
+    if (l.find_first_not_of(" \t\r") == std::string::npos) continue;
+    long i = 0, j = 0;
+    double v = 0;
+    char tail = 0;
+    if (std::sscanf(l.c_str(), " %ld %ld %lf %c", &i, &j, &v, &tail) != 3 || i < 1 || j < i || j > n ||
+        !std::isfinite(v))
+      throw InputError(fmt::format("{}.sti line {}: expected 'row col value' with row <= col <= {}, got '{}'",
+                                   where, line, n, l));
+    if (i == j) diagonal[i - 1] = 1;
+    s.upper.emplace_back(static_cast<int>(i - 1), static_cast<int>(j - 1), v);
+  }
+  for (long k = 0; k < n; ++k)
+    if (!diagonal[k])
+      throw InputError(fmt::format("{}.sti: no diagonal entry for row {} (node {} dof {}): truncated?", where, k + 1,
+                                   s.dofs[k][0], s.dofs[k][1]));
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct Vec {
+  double x = 0, y = 0;
+};
+
+// One node-to-segment constraint: slave node s against master point w_a x_a + w_b x_b with the
+// master's outward normal n (pointing at the slave side).
+struct Constraint {
+  int pair = 0;
+  int slave = 0, master_a = 0, master_b = 0;
+  double wa = 1, wb = 0;
+  Vec n;
+  double g0 = 0;
+  int slave_body = 0;
+};
+
+// A gear's condensed view: factorised stiffness and the displacement columns at the nodes of
+// interest for each constraint computed so far.
+struct GearSystem {
+  int body = 0;
+  std::map<std::array<int, 2>, int> row;  // (node, dof) -> row of K_ff (free dofs only)
+  std::set<int> nodes;                    // every node of the body
+  // Row of a free in-plane dof, -1 for a clamped one (no displacement, its load is reacted).
+  int free_row(int node, int dof) const {
+    auto it = row.find({node, dof});
+    return it == row.end() ? -1 : it->second;
+  }
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> ldlt;
+  std::map<int, int> interest;            // node -> index into X rows (2 per node)
+  Eigen::MatrixXd X;                      // (2 * interest) x constraints: K^-1 b_i at those nodes
+  int dofs = 0;                           // free
+  std::vector<std::array<int, 2>> bore_dofs;  // clamped (node, dof), rows of kbf
+  Eigen::SparseMatrix<double> kbf;        // clamped rows x free columns
+};
+
+// The constraint's load pattern on one gear (the gap's sensitivity to that gear's nodal
+// displacements): +n at the slave node, -w n at the master nodes.
+std::vector<std::pair<int, Vec>> pattern(const Constraint& c, int body) {
+  if (body == c.slave_body) return {{c.slave, c.n}};
+  return {{c.master_a, {-c.wa * c.n.x, -c.wa * c.n.y}}, {c.master_b, {-c.wb * c.n.x, -c.wb * c.n.y}}};
+}
+
+}  // namespace
+
+CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedRequest& rq) {
+  const auto t_start = Clock::now();
+  if (rq.loads.empty() || rq.pairs.empty()) throw InputError(fmt::format("{}: nothing to solve", rq.name));
+  CondensedResult res;
+  auto X = [&](int id) { return Vec{mesh.nodes.at(id - 1).x, mesh.nodes.at(id - 1).y}; };
+  auto rot = [&](int id) {  // body 0's rigid motion per unit amplitude at a node
+    if (!rq.mode.rotation) return Vec{rq.mode.direction[0], rq.mode.direction[1]};
+    const Vec p = X(id);
+    return Vec{-(p.y - rq.mode.centre[1]), p.x - rq.mode.centre[0]};
+  };
+  auto edge_of = [&](const meshing::Face& f) {
+    const auto& e = mesh.elements.at(f.element - 1);
+    const auto en = edge_nodes(e.type, f.face);
+    if (en.mid >= 0) throw InputError(fmt::format("{}: condensed contact supports linear elements only", rq.name));
+    return std::array<int, 2>{e.nodes[en.a], e.nodes[en.b]};
+  };
+
+  // 1. Potential constraints: every slave node of every pair, projected on its master polyline.
+  std::vector<Constraint> potential;
+  for (std::size_t p = 0; p < rq.pairs.size(); ++p) {
+    const auto& cp = rq.pairs[p];
+    std::vector<std::array<int, 2>> master;
+    for (const auto& f : mesh.surfaces.at(cp.master_surface)) master.push_back(edge_of(f));
+    std::map<int, Vec> pseudo;  // master vertex -> sum of its edges' outward normals
+    for (const auto& [a, b] : master) {
+      const Vec A = X(a), B = X(b);
+      const double L = std::hypot(B.x - A.x, B.y - A.y);
+      for (int v : {a, b}) pseudo[v].x += (B.y - A.y) / L, pseudo[v].y -= (B.x - A.x) / L;
+    }
+    std::set<int> slaves;
+    for (const auto& f : mesh.surfaces.at(cp.slave_surface))
+      for (int v : edge_of(f)) slaves.insert(v);
+    for (int s : slaves) {
+      const Vec S = X(s);
+      double best = std::numeric_limits<double>::infinity();
+      Constraint c;
+      c.pair = static_cast<int>(p);
+      c.slave = s;
+      c.slave_body = cp.slave_body;
+      for (const auto& [a, b] : master) {
+        const Vec A = X(a), B = X(b);
+        const double dx = B.x - A.x, dy = B.y - A.y, L2 = dx * dx + dy * dy;
+        const double t = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
+        const double qx = A.x + t * dx, qy = A.y + t * dy, d = std::hypot(S.x - qx, S.y - qy);
+        if (d >= best) continue;
+        best = d;
+        Vec n{dy, -dx};  // right of a->b: outward for counter-clockwise elements
+        if (t == 0.0 || t == 1.0) n = pseudo[t == 0.0 ? a : b];
+        const double ln = std::hypot(n.x, n.y);
+        c.n = {n.x / ln, n.y / ln};
+        c.master_a = a, c.master_b = b, c.wa = 1 - t, c.wb = t;
+        c.g0 = (S.x - qx) * c.n.x + (S.y - qy) * c.n.y;
+      }
+      if (std::isfinite(best)) potential.push_back(c);
+    }
+  }
+  const std::size_t np = potential.size();
+  Eigen::VectorXd a_all(np);
+  for (std::size_t i = 0; i < np; ++i) {
+    double v = 0;
+    for (const auto& [node, w] : pattern(potential[i], 0)) {
+      const Vec r = rot(node);
+      v += w.x * r.x + w.y * r.y;
+    }
+    a_all[i] = v;
+  }
+
+  // 2. Each gear: ccx stores its stiffness (bore clamped), gearval factorises it.
+  const auto& gear_name = rq.body_names;
+  GearSystem gear[2];
+  auto ccx_job = [&](const std::string& what, const std::string& deck) {
+    CcxJob job;
+    job.name = rq.name + " (" + what + ")";
+    job.dir = rq.dir / what;
+    job.deck = deck;
+    job.threads = rq.threads;
+    job.timeout_s = rq.timeout_s;
+    job.keep_heap = rq.keep_heap;
+    return job;
+  };
+  for (int g = 0; g < 2; ++g) {
+    GearSystem& G = gear[g];
+    G.body = g;
+    BodyDeckSpec spec;
+    spec.title = fmt::format("{}: {} stiffness, unconstrained", rq.name, gear_name[g]);
+    spec.plane = rq.plane;
+    spec.thickness = rq.thickness;
+    spec.youngs_modulus = rq.youngs_modulus;
+    spec.poisson_ratio = rq.poisson_ratio;
+    spec.body = g;
+    spec.clamps = rq.clamps[g];
+    spec.store_matrix = true;
+    CcxJob job = ccx_job(gear_name[g] + "_matrix", write_body_deck(mesh, spec));
+    const CcxRun run = run_ccx(job);
+    res.ccx_s += run.wall_s;
+    res.max_rss_kb = std::max(res.max_rss_kb, run.max_rss_kb);
+    const auto sti = job.dir / "job.sti", dof = job.dir / "job.dof";
+    std::error_code ec;
+    if (!std::filesystem::exists(sti, ec) || !std::filesystem::exists(dof, ec))
+      throw ToolError(fmt::format("ccx job '{}' wrote no stiffness matrix (job.sti / job.dof) (log: {})", job.name,
+                                  (job.dir / "stdout.txt").string()));
+    const StoredStiffness K = parse_stored_stiffness(read_file(sti), read_file(dof), (job.dir / "job").string());
+    // Clamp (the bore): those rows leave the system and give the reactions R = K_cf u_f (ccx's
+    // RF); the free rows form K_ff.
+    std::map<int, std::array<bool, 2>> held;  // node of this body -> clamped in x / y
+    std::size_t expected = 0;
+    for (const auto& cl : rq.clamps[g])
+      for (int id : mesh.node_sets.at(cl.set)) {
+        if (id < 1 || id > static_cast<int>(mesh.nodes.size())) continue;
+        auto& h = held[id];
+        h[0] = h[0] || cl.x, h[1] = h[1] || cl.y;
+      }
+    for (const auto& d : K.dofs) G.nodes.insert(d[0]);
+    for (auto it = held.begin(); it != held.end();)
+      if (!G.nodes.count(it->first)) it = held.erase(it);
+      else expected += it->second[0] + it->second[1], ++it;
+    std::vector<int> index(K.dofs.size(), -1);  // stored row -> free row, or -(1 + clamped row)
+    int n = 0;
+    for (std::size_t i = 0; i < K.dofs.size(); ++i) {
+      const auto& d = K.dofs[i];
+      auto h = held.find(d[0]);
+      if (h != held.end() && d[1] <= 2 && h->second[d[1] - 1]) {
+        index[i] = -1 - static_cast<int>(G.bore_dofs.size());
+        G.bore_dofs.push_back(d);
+      } else {
+        G.row[d] = n;
+        index[i] = n++;
+      }
+    }
+    if (G.bore_dofs.size() != expected || expected == 0)
+      throw ToolError(fmt::format("ccx job '{}': job.dof holds {} of the {} clamped degrees of freedom (log: {})",
+                                  job.name, G.bore_dofs.size(), expected, (job.dir / "stdout.txt").string()));
+    G.dofs = n;
+    std::vector<Eigen::Triplet<double>> ff, bf;
+    for (const auto& t : K.upper) {
+      const int i = index[t.row()], j = index[t.col()];
+      if (i >= 0 && j >= 0) ff.emplace_back(std::min(i, j), std::max(i, j), t.value());
+      else if (i < 0 && j >= 0) bf.emplace_back(-1 - i, j, t.value());
+      else if (j < 0 && i >= 0) bf.emplace_back(-1 - j, i, t.value());
+    }
+    Eigen::SparseMatrix<double> M(n, n);
+    M.setFromTriplets(ff.begin(), ff.end());
+    G.kbf.resize(static_cast<Eigen::Index>(G.bore_dofs.size()), n);
+    G.kbf.setFromTriplets(bf.begin(), bf.end());
+    const auto t_factor = Clock::now();
+    G.ldlt.compute(M);
+    res.factor_s += since(t_factor);
+    if (G.ldlt.info() != Eigen::Success || (G.ldlt.vectorD().array() <= 0).any())
+      throw ToolError(fmt::format("{}: the {} stiffness from ccx job '{}' is not positive definite (log: {})",
+                                  rq.name, gear_name[g], job.name, (job.dir / "stdout.txt").string()));
+    // Nodes of interest: every node a potential constraint touches on this gear, and the watched ones.
+    std::set<int> nodes;
+    for (const auto& c : potential)
+      for (const auto& [node, w] : pattern(c, g)) nodes.insert(node);
+    for (int w : rq.watch_nodes)
+      if (G.nodes.count(w)) nodes.insert(w);
+    for (int v : nodes) {
+      if (!G.nodes.count(v))
+        throw InputError(fmt::format("{}: contact node {} is not on the {}", rq.name, v, gear_name[g]));
+      const int k = static_cast<int>(G.interest.size());
+      G.interest[v] = k;
+    }
+    G.X.resize(2 * static_cast<Eigen::Index>(G.interest.size()), 0);
+  }
+  res.dofs_pinion = gear[0].dofs;
+  res.dofs_wheel = gear[1].dofs;
+
+  // Displacement columns for constraints [from, to) of `active`.
+  std::vector<std::size_t> active;  // indices into potential, in the order of the X columns
+  auto extend = [&](std::size_t from) {
+    const auto t_columns = Clock::now();
+    const Eigen::Index m = static_cast<Eigen::Index>(active.size()), add = m - static_cast<Eigen::Index>(from);
+    for (auto& G : gear) {
+      Eigen::MatrixXd B = Eigen::MatrixXd::Zero(G.dofs, add);
+      for (Eigen::Index j = 0; j < add; ++j)
+        for (const auto& [node, w] : pattern(potential[active[from + j]], G.body)) {
+          if (const int i = G.free_row(node, 1); i >= 0) B(i, j) += w.x;
+          if (const int i = G.free_row(node, 2); i >= 0) B(i, j) += w.y;
+        }
+      const Eigen::MatrixXd U = G.ldlt.solve(B);
+      G.X.conservativeResize(Eigen::NoChange, m);
+      for (const auto& [node, k] : G.interest)
+        for (int d = 0; d < 2; ++d) {
+          const int i = G.free_row(node, d + 1);
+          if (i >= 0) G.X.block(2 * k + d, from, 1, add) = U.row(i);
+          else G.X.block(2 * k + d, from, 1, add).setZero();
+        }
+    }
+    res.columns_s += since(t_columns);
+  };
+  // The constraint's gap change for displacement columns `u` (2 * interest per gear).
+  auto gap_change = [&](std::size_t i, const Eigen::VectorXd (&u)[2]) {
+    double v = 0;
+    for (const auto& G : gear)
+      for (const auto& [node, w] : pattern(potential[i], G.body)) {
+        const int k = G.interest.at(node);
+        v += w.x * u[G.body][2 * k] + w.y * u[G.body][2 * k + 1];
+      }
+    return v;
+  };
+
+  for (std::size_t i = 0; i < np; ++i)
+    if (potential[i].g0 < rq.candidate_window) active.push_back(i);
+  if (active.empty()) throw ToolError(fmt::format("{}: no slave node within {} m of its master", rq.name, rq.candidate_window));
+  std::size_t computed = 0;
+  std::vector<ContactQpResult> qp(rq.loads.size());
+  const auto t_solve = Clock::now();
+  for (res.rounds = 1;; ++res.rounds) {
+    extend(computed);
+    computed = active.size();
+    const Eigen::Index m = static_cast<Eigen::Index>(computed);
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(m, m);
+    Eigen::VectorXd g0(m), a(m);
+    for (Eigen::Index i = 0; i < m; ++i) {
+      g0[i] = potential[active[i]].g0;
+      a[i] = a_all[active[i]];
+      for (const auto& G : gear)
+        for (const auto& [node, w] : pattern(potential[active[i]], G.body)) {
+          const int k = G.interest.at(node);
+          A.row(i) += w.x * G.X.row(2 * k) + w.y * G.X.row(2 * k + 1);
+        }
+    }
+    A = 0.5 * (A + A.transpose()).eval();  // symmetric up to round-off
+    std::set<std::size_t> in(active.begin(), active.end());
+    std::vector<std::size_t> add;
+    const auto t_qp = Clock::now();
+    for (std::size_t t = 0; t < rq.loads.size(); ++t) {
+      try {
+        qp[t] = solve_contact_qp(A, g0, a, rq.loads[t]);
+      } catch (const std::runtime_error& e) {
+        throw ToolError(fmt::format("{}: {} at load {}", rq.name, e.what(), rq.loads[t]));
+      }
+      // Loaded gap of every slave node left out: one that would close joins the candidates.
+      const Eigen::VectorXd u[2] = {gear[0].X * qp[t].force, gear[1].X * qp[t].force};
+      for (std::size_t i = 0; i < np; ++i) {
+        if (in.count(i)) continue;
+        const double g = potential[i].g0 + gap_change(i, u) + qp[t].rotation * a_all[i];
+        if (g < 0.1 * rq.candidate_window) add.push_back(i), in.insert(i);
+      }
+    }
+    res.qp_s += since(t_qp);
+    if (add.empty()) break;
+    if (res.rounds == 6)
+      throw ToolError(fmt::format("{}: the contact candidates still grew after {} rounds ({} of {} slave nodes)",
+                                  rq.name, res.rounds, active.size(), np));
+    active.insert(active.end(), add.begin(), add.end());
+  }
+  res.candidates = static_cast<int>(active.size());
+
+  // 3. States at each load.
+  for (std::size_t t = 0; t < rq.loads.size(); ++t) {
+    res.qp_iterations += qp[t].iterations;
+    CondensedState st;
+    st.load = rq.loads[t];
+    st.amplitude = qp[t].rotation;
+    st.pair_force.assign(rq.pairs.size(), 0.0);
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      const double l = qp[t].force[static_cast<Eigen::Index>(j)];
+      st.pair_force[potential[active[j]].pair] += l;
+      if (l > 0) ++st.active;
+      st.force.push_back(l);
+      const Vec p = X(potential[active[j]].slave);
+      st.position.push_back({p.x, p.y});
+    }
+    for (int w : rq.watch_nodes)
+      for (const auto& G : gear) {
+        auto it = G.interest.find(w);
+        if (it == G.interest.end()) continue;
+        std::array<double, 2> u{G.X.row(2 * it->second).dot(qp[t].force), G.X.row(2 * it->second + 1).dot(qp[t].force)};
+        if (G.body == 0) {
+          const Vec r = rot(w);
+          u[0] += st.amplitude * r.x, u[1] += st.amplitude * r.y;
+        }
+        st.displacement[w] = u;
+      }
+    res.states.push_back(std::move(st));
+  }
+  const double own_s = since(t_solve);
+
+  // 4. Wheel-bore reactions at the middle torque, R = K_bf K_ff^-1 f; with rq.ccx_recheck ccx
+  //    re-solves each gear under the same nodal forces, and its displacements and reactions must
+  //    agree (a check of the whole matrix path: reading, dof map, clamping, factorisation).
+  const std::size_t mid = rq.loads.size() / 2;
+  double du = 0, umax = 0, dr = 0, rmax = 0;
+  for (const auto& G : gear) {
+    std::map<int, Vec> f;
+    for (std::size_t j = 0; j < active.size(); ++j)
+      for (const auto& [node, w] : pattern(potential[active[j]], G.body)) {
+        const double l = qp[mid].force[static_cast<Eigen::Index>(j)];
+        f[node].x += l * w.x, f[node].y += l * w.y;
+      }
+    Eigen::VectorXd load = Eigen::VectorXd::Zero(G.dofs);
+    for (const auto& [node, v] : f) {
+      if (const int i = G.free_row(node, 1); i >= 0) load[i] += v.x;
+      if (const int i = G.free_row(node, 2); i >= 0) load[i] += v.y;
+    }
+    // Support force R_c = K_cf u_f - f_c (a load on a clamped dof goes straight into the support).
+    Eigen::VectorXd reaction = G.kbf * G.ldlt.solve(load);
+    for (std::size_t k = 0; k < G.bore_dofs.size(); ++k) {
+      auto it = f.find(G.bore_dofs[k][0]);
+      if (it != f.end()) reaction[static_cast<Eigen::Index>(k)] -= G.bore_dofs[k][1] == 1 ? it->second.x : it->second.y;
+    }
+    std::map<int, std::array<double, 2>> R;  // bore node -> reaction [N]
+    for (std::size_t k = 0; k < G.bore_dofs.size(); ++k)
+      R[G.bore_dofs[k][0]][G.bore_dofs[k][1] - 1] = reaction[static_cast<Eigen::Index>(k)];
+    if (G.body == 1)
+      for (const auto& [node, v] : R) res.support_ids.push_back(node), res.support_forces.push_back(v);
+    if (!rq.ccx_recheck) continue;
+    BodyDeckSpec spec;
+    spec.title = fmt::format("{}: {} under the condensed contact forces at load {}", rq.name, gear_name[G.body],
+                             rq.loads[mid]);
+    spec.plane = rq.plane;
+    spec.thickness = rq.thickness;
+    spec.youngs_modulus = rq.youngs_modulus;
+    spec.poisson_ratio = rq.poisson_ratio;
+    spec.body = G.body;
+    spec.clamps = rq.clamps[G.body];
+    spec.store_matrix = false;
+    for (const auto& [node, v] : f)
+      if (v.x != 0 || v.y != 0) spec.loads.push_back({node, v.x, v.y}), spec.displacement_nodes.push_back(node);
+    CcxJob job = ccx_job(gear_name[G.body] + "_check", write_body_deck(mesh, spec));
+    std::set<int> clamped_nodes;
+    for (const auto& d : G.bore_dofs) clamped_nodes.insert(d[0]);
+    const int nf = static_cast<int>(clamped_nodes.size());
+    job.expected = {{"displacements", "WATCH", 1.0, static_cast<int>(spec.displacement_nodes.size()), 3, true},
+                    {"forces", "FIXED", 1.0, nf, 3, true}};
+    const CcxRun run = run_ccx(job);
+    res.ccx_s += run.wall_s;
+    res.max_rss_kb = std::max(res.max_rss_kb, run.max_rss_kb);
+    const DatBlock& U = *run.dat.find("displacements", "WATCH", 1.0);
+    for (std::size_t i = 0; i < U.ids.size(); ++i) {
+      const int k = G.interest.at(U.ids[i]);
+      const double ux = G.X.row(2 * k).dot(qp[mid].force), uy = G.X.row(2 * k + 1).dot(qp[mid].force);
+      du = std::max(du, std::hypot(U.values[i][0] - ux, U.values[i][1] - uy));
+      umax = std::max(umax, std::hypot(ux, uy));
+    }
+    const DatBlock& RF = *run.dat.find("forces", "FIXED", 1.0);
+    // ccx's RF of a free dof is its internal force (the load of a loaded node on a symmetry line):
+    // compare the clamped dofs only.
+    std::map<std::array<int, 2>, double> rf;
+    for (std::size_t i = 0; i < RF.ids.size(); ++i)
+      for (int d = 0; d < 2; ++d) rf[{RF.ids[i], d + 1}] = RF.values[i][d];
+    for (std::size_t k = 0; k < G.bore_dofs.size(); ++k) {
+      const auto it = rf.find(G.bore_dofs[k]);
+      if (it == rf.end())
+        throw ToolError(fmt::format("ccx job '{}' printed no reaction at node {} (log: {})", job.name,
+                                    G.bore_dofs[k][0], (job.dir / "stdout.txt").string()));
+      const double mine = reaction[static_cast<Eigen::Index>(k)];
+      dr = std::max(dr, std::abs(it->second - mine));
+      rmax = std::max(rmax, std::abs(mine));
+    }
+  }
+  res.recheck_displacement = umax > 0 ? du / umax : 0;
+  res.recheck_reaction = rmax > 0 ? dr / rmax : 0;
+  // ccx prints 7 significant digits; a broken dof map or clamp is off by O(1).
+  if (rq.ccx_recheck && !(res.recheck_displacement < 1e-5 && res.recheck_reaction < 1e-4))
+    throw ToolError(fmt::format("{}: ccx's re-solve under the contact forces differs from the condensed solution by "
+                                "{:.2e} of the largest displacement and {:.2e} of the largest bore reaction (matrix "
+                                "path broken; logs in {})",
+                                rq.name, res.recheck_displacement, res.recheck_reaction, rq.dir.string()));
+  res.wall_s = since(t_start);
+  (void)own_s;
+  std::string log = fmt::format("# condensed contact solve: {}\n", rq.name);
+  log += fmt::format("free dofs: {} {}, {} {}\n", gear_name[0], res.dofs_pinion, gear_name[1], res.dofs_wheel);
+  log += fmt::format("slave nodes {}, candidates {} after {} round(s), first window {} m\n", np, res.candidates,
+                     res.rounds, rq.candidate_window);
+  for (const auto& st : res.states)
+    log += fmt::format("load {}: amplitude {:.9e}, {} constraints in contact, pair forces {} N\n", st.load,
+                       st.amplitude, st.active, fmt::join(st.pair_force, " / "));
+  log += fmt::format("QP iterations {}\n", res.qp_iterations);
+  if (rq.ccx_recheck)
+    log += fmt::format("ccx re-solve vs condensed: displacements {:.3e} of the largest, bore reactions {:.3e}\n",
+                       res.recheck_displacement, res.recheck_reaction);
+  else
+    log += "ccx re-solve: not requested for this position\n";
+  log += fmt::format("time [s]: total {:.2f}, ccx {:.2f}, factorisation {:.2f}, columns {:.2f}, QP {:.2f}\n",
+                     res.wall_s, res.ccx_s, res.factor_s, res.columns_s, res.qp_s);
+  write_file_atomic(rq.dir / "condensed.txt", log);
+  return res;
+}
+
+}  // namespace gearval::fem
