@@ -151,6 +151,7 @@ struct Constraint {
   Vec n;
   double g0 = 0;
   int slave_body = 0;
+  bool at_vertex = false;  // the nearest master point is a vertex (normal: its pseudo-normal)
 };
 
 // A gear's condensed view: factorised stiffness and the displacement columns at the nodes of
@@ -198,12 +199,13 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     return std::array<int, 2>{e.nodes[en.a], e.nodes[en.b]};
   };
 
-  // 1. Potential constraints: every slave node of every pair, projected on its master polyline.
-  std::vector<Constraint> potential;
-  for (std::size_t p = 0; p < rq.pairs.size(); ++p) {
-    const auto& cp = rq.pairs[p];
+  // 1. Potential constraints: every slave node of every pair, projected on its master polyline;
+  //    and the reverse (master nodes on the slave polyline), which single-pass node-to-segment
+  //    contact leaves free: their loaded gaps are reported as the master penetration.
+  auto project = [&](const std::string& slave_surface, const std::string& master_surface, int pair, int slave_body) {
+    std::vector<Constraint> out;
     std::vector<std::array<int, 2>> master;
-    for (const auto& f : mesh.surfaces.at(cp.master_surface)) master.push_back(edge_of(f));
+    for (const auto& f : mesh.surfaces.at(master_surface)) master.push_back(edge_of(f));
     std::map<int, Vec> pseudo;  // master vertex -> sum of its edges' outward normals
     for (const auto& [a, b] : master) {
       const Vec A = X(a), B = X(b);
@@ -211,15 +213,15 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       for (int v : {a, b}) pseudo[v].x += (B.y - A.y) / L, pseudo[v].y -= (B.x - A.x) / L;
     }
     std::set<int> slaves;
-    for (const auto& f : mesh.surfaces.at(cp.slave_surface))
+    for (const auto& f : mesh.surfaces.at(slave_surface))
       for (int v : edge_of(f)) slaves.insert(v);
     for (int s : slaves) {
       const Vec S = X(s);
       double best = std::numeric_limits<double>::infinity();
       Constraint c;
-      c.pair = static_cast<int>(p);
+      c.pair = pair;
       c.slave = s;
-      c.slave_body = cp.slave_body;
+      c.slave_body = slave_body;
       for (const auto& [a, b] : master) {
         const Vec A = X(a), B = X(b);
         const double dx = B.x - A.x, dy = B.y - A.y, L2 = dx * dx + dy * dy;
@@ -228,25 +230,60 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         if (d >= best) continue;
         best = d;
         Vec n{dy, -dx};  // right of a->b: outward for counter-clockwise elements
-        if (t == 0.0 || t == 1.0) n = pseudo[t == 0.0 ? a : b];
+        c.at_vertex = t == 0.0 || t == 1.0;
+        if (c.at_vertex) n = pseudo[t == 0.0 ? a : b];
         const double ln = std::hypot(n.x, n.y);
         c.n = {n.x / ln, n.y / ln};
         c.master_a = a, c.master_b = b, c.wa = 1 - t, c.wb = t;
         c.g0 = (S.x - qx) * c.n.x + (S.y - qy) * c.n.y;
       }
-      if (std::isfinite(best)) potential.push_back(c);
+      if (std::isfinite(best)) out.push_back(c);
     }
+    return out;
+  };
+  // Convex corners of a surface (turning left by more than corner_angle between its edges, the
+  // body on the left): a master corner would press into the slave flank between slave nodes
+  // unconstrained, so corner nodes are constrained from both sides.
+  auto convex_corners = [&](const std::string& surface) {
+    std::map<int, Vec> in, out;  // vertex -> unit direction of the edge arriving / leaving
+    for (const auto& f : mesh.surfaces.at(surface)) {
+      const auto [a, b] = edge_of(f);
+      const Vec A = X(a), B = X(b);
+      const double L = std::hypot(B.x - A.x, B.y - A.y);
+      const Vec d{(B.x - A.x) / L, (B.y - A.y) / L};
+      out[a] = d, in[b] = d;
+    }
+    std::set<int> corners;
+    for (const auto& [v, d1] : in) {
+      auto it = out.find(v);
+      if (it == out.end()) continue;
+      const Vec d2 = it->second;
+      const double turn = std::atan2(d1.x * d2.y - d1.y * d2.x, d1.x * d2.x + d1.y * d2.y);
+      if (turn > rq.corner_angle) corners.insert(v);
+    }
+    return corners;
+  };
+  std::vector<Constraint> potential, reverse;
+  for (std::size_t p = 0; p < rq.pairs.size(); ++p) {
+    const auto& cp = rq.pairs[p];
+    const auto fwd = project(cp.slave_surface, cp.master_surface, static_cast<int>(p), cp.slave_body);
+    const auto back = project(cp.master_surface, cp.slave_surface, static_cast<int>(p), 1 - cp.slave_body);
+    const auto corners = convex_corners(cp.master_surface);
+    potential.insert(potential.end(), fwd.begin(), fwd.end());
+    for (const auto& c : back) (corners.count(c.slave) ? potential : reverse).push_back(c);
+    res.corner_constraints += static_cast<int>(corners.size());
   }
-  const std::size_t np = potential.size();
-  Eigen::VectorXd a_all(np);
-  for (std::size_t i = 0; i < np; ++i) {
+  auto coupling = [&](const Constraint& c) {  // gap change per unit amplitude of body 0's rigid motion
     double v = 0;
-    for (const auto& [node, w] : pattern(potential[i], 0)) {
+    for (const auto& [node, w] : pattern(c, 0)) {
       const Vec r = rot(node);
       v += w.x * r.x + w.y * r.y;
     }
-    a_all[i] = v;
-  }
+    return v;
+  };
+  const std::size_t np = potential.size();
+  Eigen::VectorXd a_all(np);
+  for (std::size_t i = 0; i < np; ++i) a_all[i] = coupling(potential[i]);
 
   // 2. Each gear: ccx stores its stiffness (bore clamped), gearval factorises it.
   const auto& gear_name = rq.body_names;
@@ -333,8 +370,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
                                   rq.name, gear_name[g], job.name, (job.dir / "stdout.txt").string()));
     // Nodes of interest: every node a potential constraint touches on this gear, and the watched ones.
     std::set<int> nodes;
-    for (const auto& c : potential)
-      for (const auto& [node, w] : pattern(c, g)) nodes.insert(node);
+    for (const auto* list : {&potential, &reverse})
+      for (const auto& c : *list)
+        for (const auto& [node, w] : pattern(c, g)) nodes.insert(node);
     for (int w : rq.watch_nodes)
       if (G.nodes.count(w)) nodes.insert(w);
     for (int v : nodes) {
@@ -372,10 +410,10 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     res.columns_s += since(t_columns);
   };
   // The constraint's gap change for displacement columns `u` (2 * interest per gear).
-  auto gap_change = [&](std::size_t i, const Eigen::VectorXd (&u)[2]) {
+  auto gap_change = [&](const Constraint& c, const Eigen::VectorXd (&u)[2]) {
     double v = 0;
     for (const auto& G : gear)
-      for (const auto& [node, w] : pattern(potential[i], G.body)) {
+      for (const auto& [node, w] : pattern(c, G.body)) {
         const int k = G.interest.at(node);
         v += w.x * u[G.body][2 * k] + w.y * u[G.body][2 * k + 1];
       }
@@ -417,7 +455,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       const Eigen::VectorXd u[2] = {gear[0].X * qp[t].force, gear[1].X * qp[t].force};
       for (std::size_t i = 0; i < np; ++i) {
         if (in.count(i)) continue;
-        const double g = potential[i].g0 + gap_change(i, u) + qp[t].rotation * a_all[i];
+        const double g = potential[i].g0 + gap_change(potential[i], u) + qp[t].rotation * a_all[i];
         if (g < 0.1 * rq.candidate_window) add.push_back(i), in.insert(i);
       }
     }
@@ -444,6 +482,17 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       st.force.push_back(l);
       const Vec p = X(potential[active[j]].slave);
       st.position.push_back({p.x, p.y});
+    }
+    {
+      const Eigen::VectorXd u[2] = {gear[0].X * qp[t].force, gear[1].X * qp[t].force};
+      st.master_gap = std::numeric_limits<double>::infinity();
+      // Over master nodes facing a slave edge: beside a slave corner the nearest slave point is
+      // the corner itself, and a gap along its pseudo-normal means nothing.
+      for (const auto& c : reverse) {
+        if (c.at_vertex) continue;
+        const double g = c.g0 + gap_change(c, u) + qp[t].rotation * coupling(c);
+        if (g < st.master_gap) st.master_gap = g, st.master_gap_node = c.slave, st.master_gap_g0 = c.g0;
+      }
     }
     for (int w : rq.watch_nodes)
       for (const auto& G : gear) {
@@ -545,11 +594,14 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   (void)own_s;
   std::string log = fmt::format("# condensed contact solve: {}\n", rq.name);
   log += fmt::format("free dofs: {} {}, {} {}\n", gear_name[0], res.dofs_pinion, gear_name[1], res.dofs_wheel);
-  log += fmt::format("slave nodes {}, candidates {} after {} round(s), first window {} m\n", np, res.candidates,
-                     res.rounds, rq.candidate_window);
+  log += fmt::format("slave nodes {} (of them master-side corners {}), candidates {} after {} round(s), first "
+                     "window {} m\n",
+                     np, res.corner_constraints, res.candidates, res.rounds, rq.candidate_window);
   for (const auto& st : res.states)
-    log += fmt::format("load {}: amplitude {:.9e}, {} constraints in contact, pair forces {} N\n", st.load,
-                       st.amplitude, st.active, fmt::join(st.pair_force, " / "));
+    log += fmt::format("load {}: amplitude {:.9e}, {} constraints in contact, pair forces {} N, smallest master "
+                       "node gap {:.3e} m (node {}, unloaded {:.3e} m)\n",
+                       st.load, st.amplitude, st.active, fmt::join(st.pair_force, " / "), st.master_gap,
+                       st.master_gap_node, st.master_gap_g0);
   log += fmt::format("QP iterations {}\n", res.qp_iterations);
   if (rq.ccx_recheck)
     log += fmt::format("ccx re-solve vs condensed: displacements {:.3e} of the largest, bore reactions {:.3e}\n",
@@ -558,6 +610,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     log += "ccx re-solve: not requested for this position\n";
   log += fmt::format("time [s]: total {:.2f}, ccx {:.2f}, factorisation {:.2f}, columns {:.2f}, QP {:.2f}\n",
                      res.wall_s, res.ccx_s, res.factor_s, res.columns_s, res.qp_s);
+  for (const auto& w : res.warnings) log += w + "\n";
   write_file_atomic(rq.dir / "condensed.txt", log);
   return res;
 }

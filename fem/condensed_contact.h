@@ -78,6 +78,10 @@ struct CondensedRequest {
   bool keep_heap = true;
   double candidate_window = 10e-6;  // first candidates: unloaded gap below this [m]
   bool ccx_recheck = true;          // ccx re-solves both bodies under the final forces (a check)
+  // A master-surface vertex turning by more than this is a corner [rad]: 10 deg, far above the
+  // turn between edges on a meshed flank (h / rho, at most ~3.5 deg) and far below a tooth's
+  // tip corner or an undercut lip.
+  double corner_angle = 10.0 * 3.14159265358979323846 / 180.0;
 };
 
 struct CondensedState {
@@ -87,6 +91,12 @@ struct CondensedState {
   std::vector<double> force;            // per contact constraint [N]
   std::vector<std::array<double, 2>> position;  // the constraints' slave nodes [m]
   int active = 0;                       // constraints in contact
+  // Smallest loaded gap of a master node against the slave surface [m], < 0 an overlap that
+  // single-pass node-to-segment contact does not prevent (a master corner pressing into the
+  // slave's flank between its nodes).
+  double master_gap = 0;
+  int master_gap_node = 0;              // where
+  double master_gap_g0 = 0;             // its unloaded gap [m]
 };
 
 struct CondensedResult {
@@ -99,6 +109,7 @@ struct CondensedResult {
   double recheck_displacement = std::numeric_limits<double>::quiet_NaN();
   double recheck_reaction = std::numeric_limits<double>::quiet_NaN();
   int candidates = 0, rounds = 0, qp_iterations = 0;
+  int corner_constraints = 0;    // master-side convex corners constrained from both sides
   int dofs_pinion = 0, dofs_wheel = 0;
   double wall_s = 0;             // ccx runs + factorisation + QP [s]
   double ccx_s = 0;              // of which ccx [s]

@@ -1,5 +1,6 @@
 // gearval fem CASE --out DIR [--positions N | --theta RAD[,RAD...]] [--level L] [--cycles LIST]
 //                            [-j J] [--convergence [--levels LIST] [--from-solutions CSV]] [--penalty-factor F]
+//                            [--contact-solver ccx|condensed]
 //
 // CalculiX reference TVMS (fem/gear_stiffness.h). Writes
 //   DIR/tvms_fem.csv         one row per (cycles, theta): zones, secant and tangent k, checks
@@ -55,6 +56,7 @@ struct FemOptions {
   std::vector<int> levels;
   std::string from_solutions;  // re-analyse an earlier study's convergence_solutions.csv
   double penalty_factor = 0;
+  std::string contact_solver;  // "" = the case's fem.contact_solver
 };
 
 struct Task {
@@ -414,6 +416,8 @@ void convergence(const Case& c, const FemOptions& o, const std::vector<int>& lev
 void run_fem(const FemOptions& o) {
   Case c = load_case(o.case_file);
   if (o.penalty_factor > 0) c.fem.penalty_factor = o.penalty_factor;
+  if (!o.contact_solver.empty())
+    c.fem.contact_solver = o.contact_solver == "ccx" ? fem::ContactSolver::ccx : fem::ContactSolver::condensed;
   const analytic::GearPair pair(c.gear);
   const fs::path out(o.out);
   fs::create_directories(out);
@@ -499,6 +503,8 @@ void add_fem_commands(CLI::App& app) {
   cmd->add_option("--from-solutions", o.from_solutions,
                   "with --convergence: no solves, re-analyse this convergence_solutions.csv (e.g. with another "
                   "fem.gci_reference)");
+  cmd->add_option("--contact-solver", o.contact_solver, "override fem.contact_solver (ccx or condensed)")
+      ->check(CLI::IsMember({"ccx", "condensed"}));
   cmd->add_option("--penalty-factor", o.penalty_factor, "override fem.penalty_factor (K = factor E / h)")
       ->check(CLI::PositiveNumber);
   cmd->callback([] { run_fem(o); });
