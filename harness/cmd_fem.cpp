@@ -415,9 +415,12 @@ void convergence(const Case& c, const FemOptions& o, const std::vector<int>& lev
 
 void run_fem(const FemOptions& o) {
   Case c = load_case(o.case_file);
-  if (o.penalty_factor > 0) c.fem.penalty_factor = o.penalty_factor;
-  if (!o.contact_solver.empty())
+  // Command-line overrides go into the resolved values too, so case_resolved.toml says what ran.
+  if (o.penalty_factor > 0) c.fem.penalty_factor = o.penalty_factor, c.values["fem.penalty_factor"] = o.penalty_factor;
+  if (!o.contact_solver.empty()) {
     c.fem.contact_solver = o.contact_solver == "ccx" ? fem::ContactSolver::ccx : fem::ContactSolver::condensed;
+    c.values["fem.contact_solver"] = o.contact_solver;
+  }
   const analytic::GearPair pair(c.gear);
   const fs::path out(o.out);
   fs::create_directories(out);

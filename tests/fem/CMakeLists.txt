@@ -32,3 +32,8 @@ add_test(NAME penalty_retry
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/penalty_retry.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/test_work/penalty_retry ${GEARVAL_PYTHON})
 set_tests_properties(penalty_retry PROPERTIES LABELS requires_ccx)
+# Command-line overrides of gearval fem are recorded in case_resolved.toml (no ccx needed).
+add_test(NAME fem_overrides_resolved
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/overrides_resolved.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test_work/fem_overrides_resolved)
+set_tests_properties(fem_overrides_resolved PROPERTIES LABELS unit)
