@@ -507,6 +507,56 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       }
     res.states.push_back(std::move(st));
   }
+  // Small-sliding check at the middle load: every constraint in contact, re-measured exactly on
+  // the deformed geometry (slave node against the deformed master polyline). The linearised gap
+  // is 0 there; the exact one shows what freezing the projection costs (e.g. sliding over a
+  // master vertex whose edges turn).
+  {
+    const std::size_t t = rq.loads.size() / 2;
+    auto disp = [&](int node, int body) {
+      const GearSystem& G = gear[body];
+      const int k = G.interest.at(node);
+      Vec u{G.X.row(2 * k).dot(qp[t].force), G.X.row(2 * k + 1).dot(qp[t].force)};
+      if (body == 0) {
+        const Vec r = rot(node);
+        u.x += qp[t].rotation * r.x, u.y += qp[t].rotation * r.y;
+      }
+      return u;
+    };
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      if (!(qp[t].force[static_cast<Eigen::Index>(j)] > 0)) continue;
+      const Constraint& c = potential[active[j]];
+      const int mb = 1 - c.slave_body;
+      const auto& cp = rq.pairs[c.pair];
+      const std::string& surface = c.slave_body == cp.slave_body ? cp.master_surface : cp.slave_surface;
+      const Vec us = disp(c.slave, c.slave_body), S0 = X(c.slave);
+      const Vec S{S0.x + us.x, S0.y + us.y};
+      double best = std::numeric_limits<double>::infinity(), gap = 0, slide = 0;
+      const Vec Q0{c.wa * X(c.master_a).x + c.wb * X(c.master_b).x, c.wa * X(c.master_a).y + c.wb * X(c.master_b).y};
+      for (const auto& f : mesh.surfaces.at(surface)) {
+        const auto [a, b] = edge_of(f);
+        const Vec ua = disp(a, mb), ub = disp(b, mb), A0 = X(a), B0 = X(b);
+        const Vec A{A0.x + ua.x, A0.y + ua.y}, B{B0.x + ub.x, B0.y + ub.y};
+        const double dx = B.x - A.x, dy = B.y - A.y, L2 = dx * dx + dy * dy;
+        const double tt = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
+        const double qx = A.x + tt * dx, qy = A.y + tt * dy, d = std::hypot(S.x - qx, S.y - qy);
+        if (d >= best) continue;
+        best = d;
+        const double L = std::sqrt(L2);
+        gap = ((S.x - qx) * dy - (S.y - qy) * dx) / L;  // > 0 on the outward side of the edge
+        slide = std::hypot(A0.x + tt * (B0.x - A0.x) - Q0.x, A0.y + tt * (B0.y - A0.y) - Q0.y);
+      }
+      if (std::abs(gap) > std::abs(res.sliding_gap)) res.sliding_gap = gap;
+      res.sliding = std::max(res.sliding, slide);
+    }
+    // 0.5 um is ~1.5 % of the mesh approach at the case load (~35 um), far above the 0.1 um seen on
+    // smooth flanks; measured +1.6 um where chen2021's undercut lip bears (fem/README.md).
+    if (std::abs(res.sliding_gap) > 0.5e-6)
+      res.warnings.push_back(fmt::format(
+          "condensed contact: a contact held closed is {:+.2f} um apart on the deformed geometry (contact points "
+          "slid up to {:.1f} um; the small-sliding linearisation is strained here)",
+          res.sliding_gap * 1e6, res.sliding * 1e6));
+  }
   const double own_s = since(t_solve);
 
   // 4. Wheel-bore reactions at the middle torque, R = K_bf K_ff^-1 f; with rq.ccx_recheck ccx
@@ -603,6 +653,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
                        st.load, st.amplitude, st.active, fmt::join(st.pair_force, " / "), st.master_gap,
                        st.master_gap_node, st.master_gap_g0);
   log += fmt::format("QP iterations {}\n", res.qp_iterations);
+  log += fmt::format("small sliding at the middle load: contact points slid up to {:.3e} m along the master; exact "
+                     "gap of the contacts on the deformed geometry up to {:+.3e} m (0 in the linearised solve)\n",
+                     res.sliding, res.sliding_gap);
   if (rq.ccx_recheck)
     log += fmt::format("ccx re-solve vs condensed: displacements {:.3e} of the largest, bore reactions {:.3e}\n",
                        res.recheck_displacement, res.recheck_reaction);

@@ -110,6 +110,10 @@ struct CondensedResult {
   double recheck_reaction = std::numeric_limits<double>::quiet_NaN();
   int candidates = 0, rounds = 0, qp_iterations = 0;
   int corner_constraints = 0;    // master-side convex corners constrained from both sides
+  // Small-sliding check at the middle load: the largest distance a contact point slid along the
+  // master surface (undeformed coordinates) [m], and the exact gap with the largest magnitude of
+  // the constraints in contact on the deformed geometry [m] (> 0 open, < 0 overlap).
+  double sliding = 0, sliding_gap = 0;
   int dofs_pinion = 0, dofs_wheel = 0;
   double wall_s = 0;             // ccx runs + factorisation + QP [s]
   double ccx_s = 0;              // of which ccx [s]

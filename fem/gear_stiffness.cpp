@@ -358,6 +358,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     cr.keep_heap = c.fem.ccx_keep_heap;
     cr.ccx_recheck = rq.ccx_recheck;
     const CondensedResult cres = solve_condensed(mesh, cr);
+    r.warnings.insert(r.warnings.end(), cres.warnings.begin(), cres.warnings.end());
     r.nodes = static_cast<int>(mesh.nodes.size());
     r.elements = static_cast<int>(mesh.elements.size());
     r.penalty = std::numeric_limits<double>::infinity();  // exact contact
