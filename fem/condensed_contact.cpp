@@ -88,33 +88,34 @@ ContactQpResult solve_contact_qp(const Eigen::MatrixXd& A, const Eigen::VectorXd
 }
 
 // ---------------------------------------------------------------------------------------------
+namespace {
+// Calls fn(line_number, line) for every non-blank line of text (1-based numbers).
+template <class Fn>
+void for_each_line(const std::string& text, Fn fn) {
+  std::size_t pos = 0, number = 0;
+  while (pos < text.size()) {
+    const std::size_t e = text.find('\n', pos);
+    const std::string l = text.substr(pos, e == std::string::npos ? std::string::npos : e - pos);
+    pos = e == std::string::npos ? text.size() : e + 1;
+    ++number;
+    if (l.find_first_not_of(" \t\r") != std::string::npos) fn(number, l);
+  }
+}
+}  // namespace
+
 StoredStiffness parse_stored_stiffness(const std::string& sti, const std::string& dof, const std::string& where) {
   StoredStiffness s;
-  std::size_t pos = 0, line = 0;
-  auto next_line = [](const std::string& t, std::size_t& p) {
-    const std::size_t e = t.find('\n', p);
-    std::string l = t.substr(p, e == std::string::npos ? std::string::npos : e - p);
-    p = e == std::string::npos ? t.size() : e + 1;
-    return l;
-  };
-  while (pos < dof.size()) {
-    const std::string l = next_line(dof, pos);
-    ++line;
-    if (l.find_first_not_of(" \t\r") == std::string::npos) continue;
+  for_each_line(dof, [&](std::size_t line, const std::string& l) {
     int node = 0, d = 0;
     char tail = 0;
     if (std::sscanf(l.c_str(), " %d.%d %c", &node, &d, &tail) != 2 || node < 1 || d < 1 || d > 3)
       throw InputError(fmt::format("{}.dof line {}: expected 'node.dof', got '{}'", where, line, l));
     s.dofs.push_back({node, d});
-  }
+  });
   const long n = static_cast<long>(s.dofs.size());
   if (n == 0) throw InputError(fmt::format("{}.dof: no degrees of freedom", where));
-  pos = 0, line = 0;
   std::vector<char> diagonal(n, 0);
-  while (pos < sti.size()) {
-    const std::string l = next_line(sti, pos);
-    ++line;
-    if (l.find_first_not_of(" \t\r") == std::string::npos) continue;
+  for_each_line(sti, [&](std::size_t line, const std::string& l) {
     long i = 0, j = 0;
     double v = 0;
     char tail = 0;
@@ -124,7 +125,7 @@ StoredStiffness parse_stored_stiffness(const std::string& sti, const std::string
                                    where, line, n, l));
     if (i == j) diagonal[i - 1] = 1;
     s.upper.emplace_back(static_cast<int>(i - 1), static_cast<int>(j - 1), v);
-  }
+  });
   for (long k = 0; k < n; ++k)
     if (!diagonal[k])
       throw InputError(fmt::format("{}.sti: no diagonal entry for row {} (node {} dof {}): truncated?", where, k + 1,
