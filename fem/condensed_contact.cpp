@@ -427,7 +427,16 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   std::size_t computed = 0;
   std::vector<ContactQpResult> qp(rq.loads.size());
   const auto t_solve = Clock::now();
-  for (res.rounds = 1;; ++res.rounds) {
+  std::map<std::string, std::vector<std::array<int, 2>>> edges_of_surface;
+  for (const auto& cp : rq.pairs)
+    for (const auto* name : {&cp.slave_surface, &cp.master_surface}) {
+      auto& e = edges_of_surface[*name];
+      if (e.empty())
+        for (const auto& f : mesh.surfaces.at(*name)) e.push_back(edge_of(f));
+    }
+  for (res.sliding_iterations = 0;; ++res.sliding_iterations) {
+  for (int round = 1;; ++round) {
+    ++res.rounds;
     extend(computed);
     computed = active.size();
     const Eigen::Index m = static_cast<Eigen::Index>(computed);
@@ -462,10 +471,80 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     }
     res.qp_s += since(t_qp);
     if (add.empty()) break;
-    if (res.rounds == 6)
+    if (round == 6)
       throw ToolError(fmt::format("{}: the contact candidates still grew after {} rounds ({} of {} slave nodes)",
-                                  rq.name, res.rounds, active.size(), np));
+                                  rq.name, round, active.size(), np));
     active.insert(active.end(), add.begin(), add.end());
+  }
+  if (!rq.finite_sliding) break;
+  // Finite sliding: re-project every constraint on the geometry deformed at the middle load (the
+  // slave node's nearest point on the deformed master polyline, that segment's deformed normal),
+  // keep it linear in u about that projection, and solve again until no contact point moves.
+  {
+    const std::size_t t = rq.loads.size() / 2;
+    auto position = [&](int node, int body) {
+      const GearSystem& G = gear[body];
+      const int k = G.interest.at(node);
+      Vec p = X(node);
+      p.x += G.X.row(2 * k).dot(qp[t].force), p.y += G.X.row(2 * k + 1).dot(qp[t].force);
+      if (body == 0) {
+        const Vec r = rot(node);
+        p.x += qp[t].rotation * r.x, p.y += qp[t].rotation * r.y;
+      }
+      return p;
+    };
+    std::vector<double> in_contact(np, 0.0);
+    for (std::size_t j = 0; j < active.size(); ++j) in_contact[active[j]] = qp[t].force[static_cast<Eigen::Index>(j)];
+    double shift = 0;  // largest move of a contact's master point (undeformed coordinates) [m]
+    std::vector<Constraint> updated = potential;
+    for (std::size_t i = 0; i < np; ++i) {
+      Constraint& c = updated[i];
+      const auto& cp = rq.pairs[c.pair];
+      const int mb = 1 - c.slave_body;
+      const auto& edges = edges_of_surface.at(c.slave_body == cp.slave_body ? cp.master_surface : cp.slave_surface);
+      std::map<int, Vec> pseudo;
+      for (const auto& [a, b] : edges) {
+        const Vec A = position(a, mb), B = position(b, mb);
+        const double L = std::hypot(B.x - A.x, B.y - A.y);
+        for (int v : {a, b}) pseudo[v].x += (B.y - A.y) / L, pseudo[v].y -= (B.x - A.x) / L;
+      }
+      const Vec S = position(c.slave, c.slave_body);
+      double best = std::numeric_limits<double>::infinity();
+      for (const auto& [a, b] : edges) {
+        const Vec A = position(a, mb), B = position(b, mb);
+        const double dx = B.x - A.x, dy = B.y - A.y, L2 = dx * dx + dy * dy;
+        const double tt = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
+        const double d = std::hypot(S.x - (A.x + tt * dx), S.y - (A.y + tt * dy));
+        if (d >= best) continue;
+        best = d;
+        Vec n{dy, -dx};
+        c.at_vertex = tt == 0.0 || tt == 1.0;
+        if (c.at_vertex) n = pseudo[tt == 0.0 ? a : b];
+        const double ln = std::hypot(n.x, n.y);
+        c.n = {n.x / ln, n.y / ln};
+        c.master_a = a, c.master_b = b, c.wa = 1 - tt, c.wb = tt;
+      }
+      const Vec S0 = X(c.slave), A0 = X(c.master_a), B0 = X(c.master_b);
+      c.g0 = (S0.x - c.wa * A0.x - c.wb * B0.x) * c.n.x + (S0.y - c.wa * A0.y - c.wb * B0.y) * c.n.y;
+      if (in_contact[i] > 0) {
+        const Constraint& o = potential[i];
+        const Vec P{o.wa * X(o.master_a).x + o.wb * X(o.master_b).x, o.wa * X(o.master_a).y + o.wb * X(o.master_b).y};
+        const Vec Q{c.wa * A0.x + c.wb * B0.x, c.wa * A0.y + c.wb * B0.y};
+        shift = std::max(shift, std::hypot(Q.x - P.x, Q.y - P.y));
+      }
+    }
+    res.sliding_shift = shift;
+    if (shift < rq.sliding_tolerance) break;
+    if (res.sliding_iterations == 8) {
+      res.warnings.push_back(fmt::format("condensed contact: re-projection still moved a contact point by {:.2e} m after "
+                                         "{} passes", shift, res.sliding_iterations));
+      break;
+    }
+    potential = std::move(updated);
+    for (std::size_t i = 0; i < np; ++i) a_all[i] = coupling(potential[i]);
+    for (auto& G : gear) G.X.resize(G.X.rows(), 0);
+    computed = 0;
+  }
   }
   res.candidates = static_cast<int>(active.size());
 
@@ -654,6 +733,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
                        st.load, st.amplitude, st.active, fmt::join(st.pair_force, " / "), st.master_gap,
                        st.master_gap_node, st.master_gap_g0);
   log += fmt::format("QP iterations {}\n", res.qp_iterations);
+  if (rq.finite_sliding)
+    log += fmt::format("finite sliding: {} re-projection pass(es), the last moved a contact point by {:.3e} m\n",
+                       res.sliding_iterations, res.sliding_shift);
   log += fmt::format("small sliding at the middle load: contact points slid up to {:.3e} m along the master; exact "
                      "gap of the contacts on the deformed geometry up to {:+.3e} m (0 in the linearised solve)\n",
                      res.sliding, res.sliding_gap);

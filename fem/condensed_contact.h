@@ -78,6 +78,11 @@ struct CondensedRequest {
   bool keep_heap = true;
   double candidate_window = 10e-6;  // first candidates: unloaded gap below this [m]
   bool ccx_recheck = true;          // ccx re-solves both bodies under the final forces (a check)
+  // Re-project the constraints on the geometry deformed at the middle load and solve again until
+  // no contact point moves by more than sliding_tolerance [m] (finite sliding); false: the
+  // projection of the unloaded geometry (small sliding).
+  bool finite_sliding = false;
+  double sliding_tolerance = 1e-8;
   // A master-surface vertex turning by more than this is a corner [rad]: 10 deg, far above the
   // turn between edges on a meshed flank (h / rho, at most ~3.5 deg) and far below a tooth's
   // tip corner or an undercut lip.
@@ -114,6 +119,8 @@ struct CondensedResult {
   // master surface (undeformed coordinates) [m], and the exact gap with the largest magnitude of
   // the constraints in contact on the deformed geometry [m] (> 0 open, < 0 overlap).
   double sliding = 0, sliding_gap = 0;
+  int sliding_iterations = 0;    // re-projection passes (finite_sliding)
+  double sliding_shift = 0;      // the last pass's largest move of a contact's master point [m]
   int dofs_pinion = 0, dofs_wheel = 0;
   double wall_s = 0;             // ccx runs + factorisation + QP [s]
   double ccx_s = 0;              // of which ccx [s]

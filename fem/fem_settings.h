@@ -43,6 +43,10 @@ struct FemSettings {
   // position of a run (the first, n + 1-th, ...): a check of the matrix path, 7 s of a 20 s solve
   // at level 3, and the same code for every position (fem/README.md, "Condensed contact").
   int condensed_recheck_every = 8;
+  // Condensed solver: constraints linearised about the unloaded geometry (small sliding), or
+  // re-projected on the deformed geometry until the contact points stop moving (finite sliding;
+  // fem/README.md, "Condensed contact").
+  bool condensed_finite_sliding = false;
   bool contact_auto = false;  // true: formulation from the element order (fem.md §2) ...
   ContactFormulation contact = ContactFormulation::surface_to_surface;  // ... else this one
   ContactExtent contact_extent = ContactExtent::tooth;

@@ -357,6 +357,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     cr.timeout_s = c.fem.timeout;
     cr.keep_heap = c.fem.ccx_keep_heap;
     cr.ccx_recheck = rq.ccx_recheck;
+    cr.finite_sliding = c.fem.condensed_finite_sliding;
     const CondensedResult cres = solve_condensed(mesh, cr);
     r.warnings.insert(r.warnings.end(), cres.warnings.begin(), cres.warnings.end());
     r.nodes = static_cast<int>(mesh.nodes.size());

@@ -39,6 +39,7 @@ HertzResult hertz_line_contact(const std::filesystem::path& dir, double radius, 
 // the rigid body pushed down by the force per unit length P [N/m] (exact contact, no penalty);
 // ccx re-solves both bodies as a check. P in the result comes from the block's reactions.
 HertzResult hertz_line_contact_condensed(const std::filesystem::path& dir, double radius, double load_per_length,
-                                         double youngs_modulus, double poisson_ratio, double size_at_contact);
+                                         double youngs_modulus, double poisson_ratio, double size_at_contact,
+                                         bool finite_sliding = false);
 
 }  // namespace gearval::fem

@@ -274,6 +274,13 @@ std::vector<CaseKey> build_schema() {
                         "forces at every n-th position of a run (1 = all), a check of the matrix path", 1, 100000,
                         [](Case& c, long long v) { c.fem.condensed_recheck_every = static_cast<int>(v); }));
     s.back().min_exclusive = false;
+    s.push_back(choice("fem.condensed_sliding", "small",
+                       "with fem.contact_solver = condensed: contact constraints linearised about the unloaded "
+                       "geometry (small) or re-projected on the deformed geometry until the contact points stop "
+                       "moving (finite)",
+                       {"small", "finite"}, [](Case& c, const std::string& v) {
+                         c.fem.condensed_finite_sliding = v == "finite";
+                       }));
     s.push_back(choice("fem.load_control", "auto",
                        "pinion hub load: auto (torque for node_to_surface, rotation for surface_to_surface "
                        "contact), torque T, or rotation (prescribed rotations bracketing T; torque from the "
