@@ -603,16 +603,14 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       }
       return u;
     };
-    for (std::size_t j = 0; j < active.size(); ++j) {
-      if (!(qp[t].force[static_cast<Eigen::Index>(j)] > 0)) continue;
-      const Constraint& c = potential[active[j]];
-      const int mb = 1 - c.slave_body;
-      const auto& cp = rq.pairs[c.pair];
-      const std::string& surface = c.slave_body == cp.slave_body ? cp.master_surface : cp.slave_surface;
-      const Vec us = disp(c.slave, c.slave_body), S0 = X(c.slave);
+    // Signed distance of node `node` (on body `body`) to the deformed polyline `surface` of the
+    // other body (> 0 outside it), and how far its nearest point lies from `Q0` in undeformed
+    // coordinates.
+    auto exact_gap = [&](int node, int body, const std::string& surface, Vec Q0) {
+      const int mb = 1 - body;
+      const Vec us = disp(node, body), S0 = X(node);
       const Vec S{S0.x + us.x, S0.y + us.y};
       double best = std::numeric_limits<double>::infinity(), gap = 0, slide = 0;
-      const Vec Q0{c.wa * X(c.master_a).x + c.wb * X(c.master_b).x, c.wa * X(c.master_a).y + c.wb * X(c.master_b).y};
       for (const auto& f : mesh.surfaces.at(surface)) {
         const auto [a, b] = edge_of(f);
         const Vec ua = disp(a, mb), ub = disp(b, mb), A0 = X(a), B0 = X(b);
@@ -626,8 +624,27 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         gap = ((S.x - qx) * dy - (S.y - qy) * dx) / L;  // > 0 on the outward side of the edge
         slide = std::hypot(A0.x + tt * (B0.x - A0.x) - Q0.x, A0.y + tt * (B0.y - A0.y) - Q0.y);
       }
+      return std::pair{gap, slide};
+    };
+    auto other_surface = [&](const Constraint& c) -> const std::string& {
+      const auto& cp = rq.pairs[c.pair];
+      return c.slave_body == cp.slave_body ? cp.master_surface : cp.slave_surface;
+    };
+    for (std::size_t j = 0; j < active.size(); ++j) {
+      if (!(qp[t].force[static_cast<Eigen::Index>(j)] > 0)) continue;
+      const Constraint& c = potential[active[j]];
+      const Vec Q0{c.wa * X(c.master_a).x + c.wb * X(c.master_b).x, c.wa * X(c.master_a).y + c.wb * X(c.master_b).y};
+      const auto [gap, slide] = exact_gap(c.slave, c.slave_body, other_surface(c), Q0);
       if (std::abs(gap) > std::abs(res.sliding_gap)) res.sliding_gap = gap;
       res.sliding = std::max(res.sliding, slide);
+    }
+    // Single-pass node-to-segment leaves the master's nodes (all but its convex corners) free to
+    // cross the slave surface; measured exactly on the deformed geometry, this is what they do.
+    res.master_penetration_node = 0;
+    for (const auto& c : reverse) {
+      const auto [gap, slide] = exact_gap(c.slave, c.slave_body, other_surface(c), X(c.slave));
+      (void)slide;
+      if (gap < res.master_penetration) res.master_penetration = gap, res.master_penetration_node = c.slave;
     }
     // 0.5 um is ~1.5 % of the mesh approach at the case load (~35 um), far above the 0.1 um seen on
     // smooth flanks; measured +1.6 um where chen2021's undercut lip bears (fem/README.md).
@@ -636,6 +653,10 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
           "condensed contact: a contact held closed is {:+.2f} um apart on the deformed geometry (contact points "
           "slid up to {:.1f} um; the small-sliding linearisation is strained here)",
           res.sliding_gap * 1e6, res.sliding * 1e6));
+    if (res.master_penetration < -0.5e-6)
+      res.warnings.push_back(fmt::format("condensed contact: master node {} lies {:.2f} um inside the slave surface on "
+                                         "the deformed geometry (a master corner below fem.condensed_corner_angle_deg?)",
+                                         res.master_penetration_node, -res.master_penetration * 1e6));
   }
   const double own_s = since(t_solve);
 
@@ -729,7 +750,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
                      np, res.corner_constraints, res.candidates, res.rounds, rq.candidate_window);
   for (const auto& st : res.states)
     log += fmt::format("load {}: amplitude {:.9e}, {} constraints in contact, pair forces {} N, smallest master "
-                       "node gap {:.3e} m (node {}, unloaded {:.3e} m)\n",
+                       "node gap {:.3e} m (linearised about the unloaded projection; node {}, unloaded {:.3e} m)\n",
                        st.load, st.amplitude, st.active, fmt::join(st.pair_force, " / "), st.master_gap,
                        st.master_gap_node, st.master_gap_g0);
   log += fmt::format("QP iterations {}\n", res.qp_iterations);
@@ -739,6 +760,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   log += fmt::format("small sliding at the middle load: contact points slid up to {:.3e} m along the master; exact "
                      "gap of the contacts on the deformed geometry up to {:+.3e} m (0 in the linearised solve)\n",
                      res.sliding, res.sliding_gap);
+  log += fmt::format("master nodes at the middle load, exactly on the deformed geometry: smallest gap to the slave "
+                     "surface {:+.3e} m (node {})\n",
+                     res.master_penetration, res.master_penetration_node);
   if (rq.ccx_recheck)
     log += fmt::format("ccx re-solve vs condensed: displacements {:.3e} of the largest, bore reactions {:.3e}\n",
                        res.recheck_displacement, res.recheck_reaction);

@@ -81,12 +81,12 @@ struct CondensedRequest {
   // Re-project the constraints on the geometry deformed at the middle load and solve again until
   // no contact point moves by more than sliding_tolerance [m] (finite sliding); false: the
   // projection of the unloaded geometry (small sliding).
-  bool finite_sliding = false;
+  bool finite_sliding = true;
   double sliding_tolerance = 1e-8;
-  // A master-surface vertex turning by more than this is a corner [rad]: 10 deg, far above the
-  // turn between edges on a meshed flank (h / rho, at most ~3.5 deg) and far below a tooth's
-  // tip corner or an undercut lip.
-  double corner_angle = 10.0 * 3.14159265358979323846 / 180.0;
+  // A surface vertex turning outward by more than this is a convex corner [rad] (fem.condensed_
+  // corner_angle_deg): meshed involute vertices turn up to 6.1 deg (level 0), an undercut lip 9.6,
+  // a tooth tip corner ~57.
+  double corner_angle = 7.0 * 3.14159265358979323846 / 180.0;
 };
 
 struct CondensedState {
@@ -119,6 +119,10 @@ struct CondensedResult {
   // master surface (undeformed coordinates) [m], and the exact gap with the largest magnitude of
   // the constraints in contact on the deformed geometry [m] (> 0 open, < 0 overlap).
   double sliding = 0, sliding_gap = 0;
+  // Smallest exact gap of a master node to the deformed slave surface at the middle load [m]
+  // (< 0: it lies inside), and which node.
+  double master_penetration = std::numeric_limits<double>::infinity();
+  int master_penetration_node = 0;
   int sliding_iterations = 0;    // re-projection passes (finite_sliding)
   double sliding_shift = 0;      // the last pass's largest move of a contact's master point [m]
   int dofs_pinion = 0, dofs_wheel = 0;

@@ -38,7 +38,7 @@ struct FemSettings {
   // Surface-to-surface by default: with node-to-surface a sharp tip corner bearing on the other
   // flank (chen2021, load-extended DTP before P) drifts by -0.17 % per level and no level up to 4
   // certifies; S2S levels off there (fem/README.md, "Verdict on convergence, model 0.8.0").
-  ContactSolver contact_solver = ContactSolver::ccx;
+  ContactSolver contact_solver = ContactSolver::condensed;
   // Condensed solver: ccx re-solves both gears under the final contact forces at every n-th
   // position of a run (the first, n + 1-th, ...): a check of the matrix path, 7 s of a 20 s solve
   // at level 3, and the same code for every position (fem/README.md, "Condensed contact").
@@ -46,7 +46,10 @@ struct FemSettings {
   // Condensed solver: constraints linearised about the unloaded geometry (small sliding), or
   // re-projected on the deformed geometry until the contact points stop moving (finite sliding;
   // fem/README.md, "Condensed contact").
-  bool condensed_finite_sliding = false;
+  bool condensed_finite_sliding = true;
+  // Condensed solver: a vertex of a contact surface that turns outward by more than this [rad] is a
+  // convex corner, constrained against the other surface too (fem/README.md, "Condensed contact").
+  double condensed_corner_angle = 7.0 * 3.14159265358979323846 / 180.0;
   bool contact_auto = false;  // true: formulation from the element order (fem.md §2) ...
   ContactFormulation contact = ContactFormulation::surface_to_surface;  // ... else this one
   ContactExtent contact_extent = ContactExtent::tooth;

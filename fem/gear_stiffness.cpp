@@ -358,6 +358,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     cr.keep_heap = c.fem.ccx_keep_heap;
     cr.ccx_recheck = rq.ccx_recheck;
     cr.finite_sliding = c.fem.condensed_finite_sliding;
+    cr.corner_angle = c.fem.condensed_corner_angle;
     const CondensedResult cres = solve_condensed(mesh, cr);
     r.warnings.insert(r.warnings.end(), cres.warnings.begin(), cres.warnings.end());
     r.nodes = static_cast<int>(mesh.nodes.size());
@@ -785,11 +786,15 @@ double first_increment(const Case& c, const analytic::GearPair& pair, double the
   return load_extended_candidate(pair, theta) ? c.fem.first_increment_extended : c.fem.first_increment;
 }
 
-double expected_peak_memory_mb(int level) {
-  static constexpr double measured[] = {449, 704, 1183, 2145, 4088};
-  constexpr int finest = static_cast<int>(std::size(measured)) - 1;
-  if (level <= finest) return measured[std::max(level, 0)];
-  return measured[finest] * std::pow(1.9, level - finest);
+double expected_peak_memory_mb(int level, ContactSolver solver) {
+  static constexpr double ccx[] = {449, 704, 1183, 2145, 4088};
+  static constexpr double condensed[] = {292, 292, 425, 919, 1700, 3387};
+  const auto peak = [level](const double* measured, int finest) {
+    if (level <= finest) return measured[std::max(level, 0)];
+    return measured[finest] * std::pow(1.9, level - finest);
+  };
+  return solver == ContactSolver::ccx ? peak(ccx, static_cast<int>(std::size(ccx)) - 1)
+                                      : peak(condensed, static_cast<int>(std::size(condensed)) - 1);
 }
 
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas) {

@@ -118,7 +118,8 @@ Plan plan_campaign(const CampaignOptions& o) {
       conv.outputs = {"convergence.csv"};
       conv.timeout_s = 4 * 3600;
       const auto& levels = c.fem.convergence_levels;
-      conv.memory_mb = study_jobs * fem::expected_peak_memory_mb(*std::max_element(levels.begin(), levels.end()));
+      conv.memory_mb = study_jobs * fem::expected_peak_memory_mb(*std::max_element(levels.begin(), levels.end()),
+                                                                       c.fem.contact_solver);
       plan.jobs.push_back(conv);
     }
     const int level = o.level ? *o.level : c.fem.level;
@@ -139,7 +140,7 @@ Plan plan_campaign(const CampaignOptions& o) {
         j.args = {"fem", case_path.string(), "--theta", number_arg(theta), "--level",
                   std::to_string(level), "--cycles", number_arg(cycles), "--out", "{out}", "-j", "1"};
         j.outputs = {"tvms_fem.csv"};
-        j.memory_mb = fem::expected_peak_memory_mb(level);
+        j.memory_mb = fem::expected_peak_memory_mb(level, c.fem.contact_solver);
         j.result_exit_codes = {0, 1};  // 1: solved, a sanity check failed (named in `checks`)
         plan.jobs.push_back(j);
       }

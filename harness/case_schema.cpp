@@ -262,10 +262,11 @@ std::vector<CaseKey> build_schema() {
                          c.fem.contact = v == "surface_to_surface" ? ContactFormulation::surface_to_surface
                                                                    : ContactFormulation::node_to_surface;
                        }));
-    s.push_back(choice("fem.contact_solver", "ccx",
-                       "who solves the flank contact: ccx (penalty contact in ccx's Newton loop, fem.contact "
-                       "and fem.load_control apply) or condensed (ccx's stiffness matrix of each gear, exact "
-                       "frictionless node-to-segment contact solved by gearval, re-checked by ccx)",
+    s.push_back(choice("fem.contact_solver", "condensed",
+                       "who solves the flank contact: condensed (ccx's stiffness matrix of each gear, exact "
+                       "frictionless node-to-segment contact solved by gearval, re-checked by ccx; 10x faster, "
+                       "half the memory) or ccx (penalty contact in ccx's Newton loop, fem.contact and "
+                       "fem.load_control apply)",
                        {"ccx", "condensed"}, [](Case& c, const std::string& v) {
                          c.fem.contact_solver = v == "ccx" ? fem::ContactSolver::ccx : fem::ContactSolver::condensed;
                        }));
@@ -274,13 +275,19 @@ std::vector<CaseKey> build_schema() {
                         "forces at every n-th position of a run (1 = all), a check of the matrix path", 1, 100000,
                         [](Case& c, long long v) { c.fem.condensed_recheck_every = static_cast<int>(v); }));
     s.back().min_exclusive = false;
-    s.push_back(choice("fem.condensed_sliding", "small",
+    s.push_back(choice("fem.condensed_sliding", "finite",
                        "with fem.contact_solver = condensed: contact constraints linearised about the unloaded "
                        "geometry (small) or re-projected on the deformed geometry until the contact points stop "
                        "moving (finite)",
                        {"small", "finite"}, [](Case& c, const std::string& v) {
                          c.fem.condensed_finite_sliding = v == "finite";
                        }));
+    s.push_back(real("fem.condensed_corner_angle_deg", 7.0,
+                     "with fem.contact_solver = condensed: a contact-surface vertex turning outward by more "
+                     "than this is a convex corner, also constrained against the other surface (tooth tip "
+                     "corners turn ~57 deg, chen2021's undercut pinion lip 9.6 deg, meshed involute vertices "
+                     "up to 6.1 deg at level 0; 10 up to session 16 left the lip out)",
+                     "rad", deg, 0, 90, [](Case& c, double v) { c.fem.condensed_corner_angle = v; }));
     s.push_back(choice("fem.load_control", "auto",
                        "pinion hub load: auto (torque for node_to_surface, rotation for surface_to_surface "
                        "contact), torque T, or rotation (prescribed rotations bracketing T; torque from the "
@@ -353,7 +360,9 @@ std::vector<CaseKey> build_schema() {
     s.push_back(states);
     CaseKey study;  // the GCI study of campaigns and `gearval fem --convergence`
     study.path = "fem.convergence_levels";
-    study.default_value = std::vector<double>{0, 1, 2, 3, 4};
+    // 2-5, not 0-4: with the condensed solver, levels 0-4 leave level 3 at 1.55 % (its triplet 2-4 is
+    // not yet asymptotic at the load-extended sentinel); 2-5 certify it (0.992 %), fem/README.md.
+    study.default_value = std::vector<double>{2, 3, 4, 5};
     study.doc = "mesh levels of the GCI study (>= 3 distinct integers; finest_triplet certifies fem.level "
                 "only with two levels above it)";
     study.min = 0;

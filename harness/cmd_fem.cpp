@@ -436,8 +436,9 @@ void run_fem(const FemOptions& o) {
     throw InputError("--convergence with --cycles: the study solves the healthy pair (for a worn state, solve its "
                      "positions at each level with --cycles --level, analyse them with --from-solutions and give the "
                      "result to gearval compare as convergence_levels_N<N>.csv)");
-  const std::string levels_text =
+  std::string levels_text =
       o.convergence ? fmt::format("levels {}", fmt::join(study_levels, ",")) : fmt::format("level {}", level);
+  if (!o.from_solutions.empty() && o.levels.empty()) levels_text = "the levels of " + o.from_solutions;
   const bool condensed = c.fem.contact_solver == fem::ContactSolver::condensed;
   const std::string contact_text =
       condensed ? std::string("condensed (exact node-to-segment contact on ccx's gear stiffness matrices, torque T)")

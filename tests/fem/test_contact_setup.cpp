@@ -242,22 +242,35 @@ TEST_CASE("rotation control: the rotation at a torque comes from the two samples
   CHECK(interpolate_rotation(T2, th2, 350) == Approx(3.0 + 100.0 / 150.0));
 }
 
-TEST_CASE("a campaign budgets each FE job the peak memory its level took in the shipped study", "[fem]") {
-  // The table behind expected_peak_memory_mb is the largest ccx RSS per level of chen2021's study:
-  // a new study that needs more memory makes this fail until the table follows it.
-  const auto path = std::string(GEARVAL_SOURCE_DIR) + "/reports/results/chen2021/convergence_timing.csv";
-  const auto t = gearval::parse_csv(gearval::read_file(path), path);
-  std::map<int, double> peak;
-  for (std::size_t i = 0; i < t.rows.size(); ++i) {
-    const int level = static_cast<int>(t.number(i, "level"));
-    peak[level] = std::max(peak[level], t.number(i, "max_rss_MB"));
-  }
-  REQUIRE(peak.size() == 5);
-  for (const auto& [level, mb] : peak) {
-    INFO("level " << level << ": study peak " << mb << " MB");
-    CHECK(gearval::fem::expected_peak_memory_mb(level) >= mb);
-    CHECK(gearval::fem::expected_peak_memory_mb(level) < mb + 1);
-  }
-  // Beyond the study: 1.9 times per level, the study's own growth (1.6-1.9).
-  CHECK(gearval::fem::expected_peak_memory_mb(5) == Approx(1.9 * gearval::fem::expected_peak_memory_mb(4)));
+TEST_CASE("a campaign budgets each FE job the peak memory its level took in the shipped runs", "[fem]") {
+  // The tables behind expected_peak_memory_mb are the largest RSS per level of chen2021's shipped
+  // runs of each solver: a new run that needs more memory makes this fail until the table follows it.
+  using gearval::fem::ContactSolver;
+  const auto peaks = [](std::initializer_list<const char*> files) {
+    std::map<int, double> peak;
+    for (const char* f : files) {
+      const auto path = std::string(GEARVAL_SOURCE_DIR) + "/reports/results/chen2021/" + f;
+      const auto t = gearval::parse_csv(gearval::read_file(path), path);
+      for (std::size_t i = 0; i < t.rows.size(); ++i) {
+        const int level = static_cast<int>(t.number(i, "level"));
+        peak[level] = std::max(peak[level], t.number(i, "max_rss_MB"));
+      }
+    }
+    return peak;
+  };
+  const auto check = [](const std::map<int, double>& peak, ContactSolver solver, std::size_t levels) {
+    REQUIRE(peak.size() == levels);
+    for (const auto& [level, mb] : peak) {
+      INFO("level " << level << ": shipped peak " << mb << " MB");
+      CHECK(gearval::fem::expected_peak_memory_mb(level, solver) >= mb);
+      CHECK(gearval::fem::expected_peak_memory_mb(level, solver) < mb + 1);
+    }
+    // Beyond the runs: 1.9 times per level, the studies' own growth (1.6-2.0).
+    const int finest = peak.rbegin()->first;
+    CHECK(gearval::fem::expected_peak_memory_mb(finest + 1, solver) ==
+          Approx(1.9 * gearval::fem::expected_peak_memory_mb(finest, solver)));
+  };
+  check(peaks({"ccx_penalty/convergence_timing.csv"}), ContactSolver::ccx, 5);
+  check(peaks({"convergence_timing.csv", "tvms_fem_timing.csv", "condensed_study/levels0-4/convergence_timing.csv"}),
+        ContactSolver::condensed, 6);
 }

@@ -14,23 +14,33 @@
 
 namespace fs = std::filesystem;
 
-TEST_CASE("FE regression against gold values (chen2021_c025, level 0)", "[fem][regression][requires_ccx]") {
-  // Requirement: later runs of the FE chain reproduce the reviewed reference within tolerance.
-  const fs::path gold_file = fs::path(GEARVAL_SOURCE_DIR) / "tests/fem/gold/chen2021_c025_L0.csv";
-  if (!fs::exists(gold_file))
-    FAIL("MISSING GOLD FILE " << gold_file << ": run tests/fem/gold/regenerate.sh, review, --approve");
+namespace {
+
+const char* const positions = "0,0.10805,0.21611,0.30440,0.38485";  // as tests/fem/gold/regenerate.sh
+
+fs::path gold_path(const std::string& name) { return fs::path(GEARVAL_SOURCE_DIR) / "tests/fem/gold" / name; }
+
+gearval::CsvData read_gold(const std::string& name) {
+  const fs::path f = gold_path(name);
+  if (!fs::exists(f)) FAIL("MISSING GOLD FILE " << f << ": run tests/fem/gold/regenerate.sh, review, --approve");
+  return gearval::parse_csv(gearval::read_file(f), f.string());
+}
+
+// Solves the regression positions at level 0 with `extra` arguments; returns the output directory.
+fs::path solve(const std::string& tag, const std::string& extra) {
   // Per-process directory: two checkouts testing at once must not share it.
-  const fs::path out = fs::temp_directory_path() / ("gearval_fem_regression_" + std::to_string(::getpid()));
+  const fs::path out = fs::temp_directory_path() / ("gearval_fem_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  // Same positions and level as tests/fem/gold/regenerate.sh.
-  const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + GEARVAL_SOURCE_DIR +
-                          "/cases/chen2021_c025.toml --out " + out.string() +
-                          " --theta 0,0.10805,0.21611,0.30440,0.38485 --level 0 -j 1 > " + (out.string() + ".log") + " 2>&1";
-  const int rc = std::system(cmd.c_str());
+  const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + GEARVAL_SOURCE_DIR + "/cases/chen2021_c025.toml" +
+                          extra + " --out " + out.string() + " --theta " + positions + " --level 0 -j 1 > " +
+                          out.string() + ".log 2>&1";
   INFO("command: " << cmd);
-  REQUIRE(rc == 0);
-  const auto gold = gearval::parse_csv(gearval::read_file(gold_file), gold_file.string());
-  const auto now = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  return out;
+}
+
+// Gold tolerances: tests/fem/gold/README.md.
+void check_against_gold(const gearval::CsvData& now, const gearval::CsvData& gold) {
   REQUIRE(now.rows.size() == gold.rows.size());
   for (std::size_t i = 0; i < gold.rows.size(); ++i) {
     INFO("CSVDIFF row " << i << " theta " << gold.rows[i][gold.column("theta_rad")]);
@@ -45,30 +55,33 @@ TEST_CASE("FE regression against gold values (chen2021_c025, level 0)", "[fem][r
   }
 }
 
-TEST_CASE("Condensed contact agrees with ccx's penalty contact (chen2021_c025, level 0)",
+}  // namespace
+
+TEST_CASE("FE regression against gold values: ccx penalty contact (chen2021_c025, level 0)",
+          "[fem][regression][requires_ccx]") {
+  // Requirement: later runs of the ccx contact path reproduce its reviewed reference within tolerance.
+  const auto gold = read_gold("chen2021_c025_L0.csv");
+  const fs::path out = solve("regression_ccx", " --contact-solver ccx");
+  check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
+}
+
+TEST_CASE("FE regression against gold values: the default, condensed contact (chen2021_c025, level 0)",
           "[fem][regression][requires_ccx][condensed]") {
-  // Requirement: the condensed solver (ccx's gear stiffness matrices, exact node-to-segment
-  // contact) and ccx's own surface-to-surface penalty contact, two formulations of the same
-  // meshes, give the same k within 1 % at the coarsest level (measured -0.47 ... +0.44 %; their
-  // difference shrinks with refinement, fem/README.md "Condensed contact"), the same FE zones,
-  // and the condensed solve's own checks pass, including ccx's re-solve at the first position.
-  const fs::path gold_file = fs::path(GEARVAL_SOURCE_DIR) / "tests/fem/gold/chen2021_c025_L0.csv";
-  const fs::path out = fs::temp_directory_path() / ("gearval_fem_condensed_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + GEARVAL_SOURCE_DIR +
-                          "/cases/chen2021_c025.toml --contact-solver condensed --out " + out.string() +
-                          " --theta 0,0.10805,0.21611,0.30440,0.38485 --level 0 -j 1 > " + (out.string() + ".log") +
-                          " 2>&1";
-  INFO("command: " << cmd);
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  const auto gold = gearval::parse_csv(gearval::read_file(gold_file), gold_file.string());
+  // Requirement: the default FE chain reproduces its reviewed reference within tolerance, and it
+  // agrees with the independent formulation, ccx's own surface-to-surface penalty contact on the
+  // same meshes, within 1 % (measured -0.47 ... +0.44 %; their difference shrinks with refinement,
+  // fem/README.md "Condensed contact"), with the same FE zones; the condensed solve's own checks
+  // pass, including ccx's re-solve at the first position.
+  const auto gold = read_gold("chen2021_c025_L0_condensed.csv");
+  const auto ccx = read_gold("chen2021_c025_L0.csv");
+  const fs::path out = solve("regression_condensed", "");
   const auto now = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
-  REQUIRE(now.rows.size() == gold.rows.size());
-  for (std::size_t i = 0; i < gold.rows.size(); ++i) {
-    INFO("row " << i << " theta " << gold.rows[i][gold.column("theta_rad")]);
-    CHECK(now.number(i, "k_N_per_m") == gearval::test::near(gold.number(i, "k_N_per_m"), 1e-2));
-    CHECK(now.rows[i][now.column("zone_fe")] == gold.rows[i][gold.column("zone_fe")]);
-    CHECK(now.rows[i][now.column("checks")] == "ok");
+  check_against_gold(now, gold);
+  REQUIRE(now.rows.size() == ccx.rows.size());
+  for (std::size_t i = 0; i < ccx.rows.size(); ++i) {
+    INFO("against ccx: row " << i << " theta " << ccx.rows[i][ccx.column("theta_rad")]);
+    CHECK(now.number(i, "k_N_per_m") == gearval::test::near(ccx.number(i, "k_N_per_m"), 1e-2));
+    CHECK(now.rows[i][now.column("zone_fe")] == ccx.rows[i][ccx.column("zone_fe")]);
   }
   const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
   CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);

@@ -1,8 +1,10 @@
 #!/bin/sh
 # Regenerates the FE regression candidate and, only with --approve, makes it the gold file.
 #
-#   tests/fem/gold/regenerate.sh [--approve]      (GEARVAL=path/to/gearval, default build/harness/gearval)
+#   tests/fem/gold/regenerate.sh condensed|ccx [--approve]   (GEARVAL=path/to/gearval, default build/harness/gearval)
 #
+# condensed (the default fem.contact_solver) -> chen2021_c025_L0_condensed.csv; ccx (penalty contact
+# in ccx) -> chen2021_c025_L0.csv.
 # Without --approve: solves the regression positions into tests/fem/gold/candidate/ (not committed)
 # and prints old vs new k per position. Review that table (and candidate/tvms_fem.csv: checks must
 # be "ok"), then rerun with --approve to copy the candidate over the gold file and commit it with a
@@ -11,8 +13,14 @@ set -eu
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../../.." && pwd)
 gearval=${GEARVAL:-$root/build/harness/gearval}
-gold=$here/chen2021_c025_L0.csv
-cand=$here/candidate
+solver=${1:-}
+case $solver in
+  condensed) gold=$here/chen2021_c025_L0_condensed.csv ;;
+  ccx) gold=$here/chen2021_c025_L0.csv ;;
+  *) echo "usage: $0 condensed|ccx [--approve]" >&2; exit 2 ;;
+esac
+shift
+cand=$here/candidate/$solver
 # Keep these in sync with tests/fem/test_fem_regression.cpp.
 thetas=0,0.10805,0.21611,0.30440,0.38485
 level=0
@@ -23,9 +31,10 @@ if [ "${1:-}" = "--approve" ]; then
   exit 0
 fi
 rm -rf "$cand"
-"$gearval" fem "$root/cases/chen2021_c025.toml" --out "$cand" --theta "$thetas" --level "$level" -j 1
+"$gearval" fem "$root/cases/chen2021_c025.toml" --contact-solver "$solver" --out "$cand" --theta "$thetas" \
+  --level "$level" -j 1
 if [ -f "$gold" ]; then
-  python3 - "$gold" "$cand/tvms_fem.csv" <<'PY'
+  /usr/bin/python3 - "$gold" "$cand/tvms_fem.csv" <<'PY'
 import csv, sys
 old = {r["theta_rad"]: r for r in csv.DictReader(open(sys.argv[1]))}
 for r in csv.DictReader(open(sys.argv[2])):
@@ -38,4 +47,4 @@ for r in csv.DictReader(open(sys.argv[2])):
     print(f"   zone_fe gold {o['zone_fe']} new {r['zone_fe']}, checks: {r['checks']}")
 PY
 fi
-echo "review the table above, then: $0 --approve"
+echo "review the table above, then: $0 $solver --approve"
