@@ -1,9 +1,11 @@
 // FE regression: a few positions of the Table 1 pair (c* = 0.25) at the coarsest level against
 // reviewed gold values (tests/fem/gold/README.md: tolerances and the approve step).
 #include <catch2/catch.hpp>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -85,4 +87,42 @@ TEST_CASE("FE regression against gold values: the default, condensed contact (ch
   }
   const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
   CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);
+}
+
+TEST_CASE("fem.condensed_corner_angle_deg decides whether chen2021's undercut lip is a constrained corner",
+          "[fem][requires_ccx][condensed]") {
+  // Requirement: the option reaches the solver, and at 7 deg (the default) the pinion's lip, which
+  // turns 9.6-9.8 deg at every level, is constrained against the wheel flank; at 10 deg (the value
+  // up to session 16) it is not, and under finite sliding it then crosses the wheel flank.
+  const fs::path root = fs::temp_directory_path() / ("gearval_fem_corner_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  fs::create_directories(root);
+  struct Run {
+    int corners = -1;
+    double penetration = 0;
+  };
+  auto run = [&](double angle_deg) {
+    const fs::path dir = root / fmt::format("a{}", angle_deg);
+    const fs::path case_file = root / fmt::format("a{}.toml", angle_deg);
+    gearval::write_file_atomic(case_file, gearval::read_file(fs::path(GEARVAL_SOURCE_DIR) / "cases/chen2021.toml") +
+                                              fmt::format("\n[fem]\ncondensed_corner_angle_deg = {}\n", angle_deg));
+    const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + case_file.string() +
+                            " --theta 0.0078539816339744835 --level 0 -j 1 --out " + dir.string() + " > " +
+                            dir.string() + ".log 2>&1";
+    INFO("command: " << cmd);
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    const std::string log = gearval::read_file(dir / "work" / "N0_L0_p00" / "condensed.txt");
+    Run r;
+    REQUIRE(std::sscanf(log.substr(log.find("(of them master-side corners")).c_str(),
+                        "(of them master-side corners %d", &r.corners) == 1);
+    const auto at = log.find("smallest gap to the slave surface");
+    REQUIRE(at != std::string::npos);
+    REQUIRE(std::sscanf(log.c_str() + at, "smallest gap to the slave surface %lf", &r.penetration) == 1);
+    return r;
+  };
+  const Run lip = run(7), no_lip = run(10);
+  INFO("corners " << lip.corners << " / " << no_lip.corners << ", smallest master gap " << lip.penetration << " / "
+                  << no_lip.penetration << " m");
+  CHECK(lip.corners == no_lip.corners + 1);
+  CHECK(lip.penetration > no_lip.penetration);
 }
