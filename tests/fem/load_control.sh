@@ -19,7 +19,7 @@ variant() {  # variant NAME [fem] LINES...
   echo "$f"
 }
 thetas=0.10805,0.30440  # DTP and STP middles
-fem() { "$gearval" fem "$1" --theta $thetas --level 0 --cycles 0 -j 2 --out "$2" > "$2.log" 2>&1 || { cat "$2.log"; exit 1; }; }
+fem() { "$gearval" fem "$1" --contact-solver ccx --theta $thetas --level 0 --cycles 0 -j 2 --out "$2" > "$2.log" 2>&1 || { cat "$2.log"; exit 1; }; }
 fem "$(variant n2s_torque 'contact = "node_to_surface"')" "$work/torque"
 fem "$(variant n2s_rotation 'contact = "node_to_surface"' 'load_control = "rotation"')" "$work/n2s_rotation"
 fem "$(variant n2s_centred 'contact = "node_to_surface"' 'load_control = "rotation"' 'centred_pass = true')" \
@@ -58,7 +58,7 @@ awk -F, 'NR==1{for(i=1;i<=NF;i++) if ($i=="torque_balance_error") c=i} NR>1 && $
   "$work/s2s/tvms_fem.csv"
 
 set +e
-"$gearval" fem "$(variant s2s_torque 'contact = "surface_to_surface"' 'load_control = "torque"')" --theta 0.1 \
+"$gearval" fem --contact-solver ccx "$(variant s2s_torque 'contact = "surface_to_surface"' 'load_control = "torque"')" --theta 0.1 \
   --level 0 --cycles 0 --out "$work/refused" > "$work/refused.log" 2>&1
 rc=$?
 set -e
@@ -67,7 +67,7 @@ grep -q "s2s_torque.toml: fem.load_control = \"torque\" with surface-to-surface 
   { cat "$work/refused.log"; exit 1; }
 [[ ! -e "$work/refused/tvms_fem.csv" ]]
 # fem.centred_pass under torque control does nothing: said so (decks only, no solve needed).
-GEARVAL_CCX=/bin/true "$gearval" fem "$(variant n2s_torque_centred 'contact = "node_to_surface"' 'centred_pass = true')" \
+GEARVAL_CCX=/bin/true "$gearval" fem --contact-solver ccx "$(variant n2s_torque_centred 'contact = "node_to_surface"' 'centred_pass = true')" \
   --theta 0.1 --level 0 --cycles 0 --out "$work/torque_centred" > "$work/torque_centred.log" 2>&1 || true
 grep -q "warning: fem.centred_pass = true has no effect under torque control" "$work/torque_centred.log" ||
   { echo "no warning for centred_pass under torque control"; cat "$work/torque_centred.log"; exit 1; }

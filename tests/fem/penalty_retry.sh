@@ -23,7 +23,7 @@ SH
 chmod +x "$fake"
 n2s=$work/c025_n2s.toml
 { cat "$src/cases/chen2021_c025.toml"; printf '\n[fem]\ncontact = "node_to_surface"\n'; } > "$n2s"
-fem() { "$gearval" fem "$1" --theta 0.1 --level 0 --cycles 0 --out "$2" > "$2.log" 2>&1 || { cat "$2.log"; exit 1; }; }
+fem() { "$gearval" fem "$1" --contact-solver ccx --theta 0.1 --level 0 --cycles 0 --out "$2" > "$2.log" 2>&1 || { cat "$2.log"; exit 1; }; }
 col() { awk -F, -v name="$2" 'NR==1{for(i=1;i<=NF;i++) if ($i==name) c=i} NR==2{print $c}' "$1"; }
 
 fem "$n2s" "$work/plain"

@@ -20,7 +20,7 @@ SH
   chmod +x "$w"
   echo "$w"
 }
-fem() { "$gearval" fem "$case_file" --theta 0.1 --level 0 --cycles 0 --out "$@"; }
+fem() { "$gearval" fem "$case_file" --contact-solver ccx --theta 0.1 --level 0 --cycles 0 --out "$@"; }
 col() { awk -F, -v name="$2" 'NR==1{for(i=1;i<=NF;i++) if ($i==name) c=i} NR==2{print $c}' "$1"; }
 
 fem "$work/full" > "$work/full.log" 2>&1
