@@ -5,7 +5,7 @@
 #     CASE  case file            (default cases/chen2021.toml)
 #     OUT   output directory     (default /tmp/gearval_fem_bench)
 #     JOBS  concurrent solves    (default 2 = the cores of the reference machine)
-#     e.g.  bench/fem_period.sh cases/chen2021.toml /tmp/b 2 --contact-solver ccx   (the penalty path)
+#     e.g.  bench/fem_period.sh cases/chen2021.toml /tmp/b 2 --contact-solver condensed
 #
 # Prints the wall time of the whole period, the per-solve wall time and peak memory (ccx's own
 # max RSS from getrusage, in tvms_fem_timing.csv) and /usr/bin/time's view of the whole run.

@@ -38,7 +38,7 @@ struct FemSettings {
   // Surface-to-surface by default: with node-to-surface a sharp tip corner bearing on the other
   // flank (chen2021, load-extended DTP before P) drifts by -0.17 % per level and no level up to 4
   // certifies; S2S levels off there (fem/README.md, "Verdict on convergence, model 0.8.0").
-  ContactSolver contact_solver = ContactSolver::condensed;
+  ContactSolver contact_solver = ContactSolver::ccx;
   // Condensed solver: ccx re-solves both gears under the final contact forces at every n-th
   // position of a run (the first, n + 1-th, ...): a check of the matrix path, 7 s of a 20 s solve
   // at level 3, and the same code for every position (fem/README.md, "Condensed contact").

@@ -262,11 +262,11 @@ std::vector<CaseKey> build_schema() {
                          c.fem.contact = v == "surface_to_surface" ? ContactFormulation::surface_to_surface
                                                                    : ContactFormulation::node_to_surface;
                        }));
-    s.push_back(choice("fem.contact_solver", "condensed",
-                       "who solves the flank contact: condensed (ccx's stiffness matrix of each gear, exact "
+    s.push_back(choice("fem.contact_solver", "ccx",
+                       "who solves the flank contact: ccx (penalty contact in ccx's Newton loop, fem.contact "
+                       "and fem.load_control apply) or condensed (ccx's stiffness matrix of each gear, exact "
                        "frictionless node-to-segment contact solved by gearval, re-checked by ccx; 10x faster, "
-                       "half the memory) or ccx (penalty contact in ccx's Newton loop, fem.contact and "
-                       "fem.load_control apply)",
+                       "half the memory, its own study certifies no level up to 5: fem/README.md)",
                        {"ccx", "condensed"}, [](Case& c, const std::string& v) {
                          c.fem.contact_solver = v == "ccx" ? fem::ContactSolver::ccx : fem::ContactSolver::condensed;
                        }));
@@ -360,9 +360,7 @@ std::vector<CaseKey> build_schema() {
     s.push_back(states);
     CaseKey study;  // the GCI study of campaigns and `gearval fem --convergence`
     study.path = "fem.convergence_levels";
-    // 2-5, not 0-4: with the condensed solver, levels 0-4 leave level 3 at 1.55 % (its triplet 2-4 is
-    // not yet asymptotic at the load-extended sentinel); 2-5 certify it (0.992 %), fem/README.md.
-    study.default_value = std::vector<double>{2, 3, 4, 5};
+    study.default_value = std::vector<double>{0, 1, 2, 3, 4};
     study.doc = "mesh levels of the GCI study (>= 3 distinct integers; finest_triplet certifies fem.level "
                 "only with two levels above it)";
     study.min = 0;

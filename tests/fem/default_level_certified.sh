@@ -1,12 +1,8 @@
 #!/usr/bin/env bash
 # The default FE level is a measured choice, checked against the shipped convergence studies
-# (reports/results/<case>/convergence_solutions.csv: eight sentinels, the default condensed contact
-# solver, levels 2-5, session 16). The verdicts are recorded: this test fails (to be updated) the
+# (reports/results/<case>/convergence_solutions.csv: eight sentinels, surface-to-surface contact,
+# the default since model 0.8.0). The verdicts are recorded: this test fails (to be updated) the
 # day a study or the GCI analysis moves.
-#   chen2021, condensed: level 3 certified (0.992 %, the lip at theta = 0), level 2 not (1.377 %);
-#   chen2021_c025, condensed: C025_COMMENT
-# ccx's surface-to-surface penalty contact (reports/results/<case>/ccx_penalty/, the default from
-# model 0.8.0 to session 15):
 #   chen2021 (model 0.9.0: penalty factor 100, k from the bracketing pass; study/ says how it was
 #   made: levels 0-3 in one run, level 4 solved apart and appended, 40 of 40) certifies level 3
 #   (0.842 %), the default since session 12, not level 1 (1.539 %, the load-extended sentinel
@@ -44,25 +40,7 @@ n2s() {  # n2s CASE NAME [LINES...]: the case with node-to-surface contact (the 
 }
 
 study=$src/reports/results/chen2021/convergence_solutions.csv
-analyse "$src/cases/chen2021.toml" "$study" chen2021_condensed
-expect "$work/chen2021_condensed.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 3)"
-expect "$work/chen2021_condensed.log" "level 2: largest GCI over 8 of 8 sentinels = 1.377 %"
-expect "$work/chen2021_condensed.log" "level 3: largest GCI over 8 of 8 sentinels = 0.992 %"
-expect "$work/chen2021_condensed.log" "level 5: largest GCI over 8 of 8 sentinels = 0.748 %"
-if grep -q "warning\|note" "$work/chen2021_condensed.err"; then cat "$work/chen2021_condensed.err"; exit 1; fi
-echo "chen2021, condensed contact: recorded verdict holds (the default level 3 certified, 0.992 %; level 2 is not, 1.377 %)"
-
-study=$src/reports/results/chen2021/condensed_study/levels0-4/convergence_solutions.csv
-analyse "$src/cases/chen2021.toml" "$study" chen2021_condensed04
-expect "$work/chen2021_condensed04.log" "No level reached GCI <= 1 % at every sentinel"
-expect "$work/chen2021_condensed04.log" "level 3: largest GCI over 8 of 8 sentinels = 1.55"
-expect "$work/chen2021_condensed04.err" "warning: fem.level = 3 is not certified by this study"
-echo "chen2021, condensed contact, levels 0-4: no level certified (level 3 1.55 %): why the study is 2-5"
-
-ccx_case=$work/chen2021_ccx.toml
-{ cat "$src/cases/chen2021.toml"; printf '\n[fem]\ncontact_solver = "ccx"\n'; } > "$ccx_case"
-study=$src/reports/results/chen2021/ccx_penalty/convergence_solutions.csv
-analyse "$ccx_case" "$study" chen2021
+analyse "$src/cases/chen2021.toml" "$study" chen2021
 expect "$work/chen2021.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 3)"
 expect "$work/chen2021.log" "level 1: largest GCI over 8 of 8 sentinels = 1.539 %"
 expect "$work/chen2021.log" "level 2: largest GCI over 8 of 8 sentinels = 1.054 %"
@@ -70,7 +48,7 @@ expect "$work/chen2021.log" "level 3: largest GCI over 8 of 8 sentinels = 0.842 
 expect "$work/chen2021.log" "level 4: largest GCI over 8 of 8 sentinels = 0.672 %"
 expect "$work/chen2021.log" "extended_dtp_before_switch L4/3/2: k = 2.19793e+08 / 2.19957e+08 / 2.20152e+08 N/m, p = 0.51"
 if grep -q "warning\|note" "$work/chen2021.err"; then cat "$work/chen2021.err"; exit 1; fi
-echo "chen2021, ccx contact: recorded verdict holds (the default level 3 certified, 0.842 %; level 1 is not, 1.539 %)"
+echo "chen2021: recorded verdict holds (the default level 3 certified, 0.842 %; level 1 is not, 1.539 %)"
 
 study=$src/reports/results/chen2021/penalty10_study/convergence_solutions.csv
 analyse "$src/cases/chen2021.toml" "$study" chen2021_f10
@@ -83,10 +61,6 @@ expect "$work/chen2021_f10.err" "note: fem.level = 3 is certified, and so is the
 echo "chen2021, penalty factor 10 (model 0.8.0): level 1 certified (0.855 %)"
 
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
-analyse "$src/cases/chen2021_c025.toml" "$study" c025_condensed
-C025_EXPECT
-
-study=$src/reports/results/chen2021_c025/ccx_penalty/convergence_solutions.csv
 analyse "$src/cases/chen2021_c025.toml" "$study" c025
 expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 3)"
 expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.950 %"
@@ -139,8 +113,31 @@ grep -v extended_dtp_after_switch "$study" > "$work/round_five.csv"
 grep -q "level 2: largest GCI over 5 of 8 sentinels = 0.854 %" "$work/round5.log" || { cat "$work/round5.log"; exit 1; }
 echo "chen2021_c025, tip round 0.25 mm: recorded verdict holds (no level; 2.05 % at L2 after theta_d)"
 
+# The condensed contact solver (fem.contact_solver = "condensed", not the default; its studies are in
+# reports/results/chen2021/condensed_study/). Session 16's finite sliding with 7 deg corners, levels
+# 2-5: no level certified, because the wheel's tip corner before P drifts by ~0.3 % per level (1.715 %
+# at L3; every other sentinel <= 0.375 %). Session 15's small sliding with 10 deg corners: levels 2-5
+# certify level 3 (0.992 %, the lip at theta = 0), levels 0-4 certify none (1.549 % at L3).
+cond=$src/reports/results/chen2021/condensed_study
+analyse "$src/cases/chen2021.toml" "$cond/finite7_levels2-5/convergence_solutions.csv" cond_finite7
+expect "$work/cond_finite7.log" "No level reached GCI <= 1 % at every sentinel"
+expect "$work/cond_finite7.log" "level 3: largest GCI over 8 of 8 sentinels = 1.715 %"
+expect "$work/cond_finite7.log" "level 5: largest GCI over 8 of 8 sentinels = 1.040 %"
+expect "$work/cond_finite7.log" "extended_dtp_before_switch L5/4/3: k = 2.18599e+08 / 2.19124e+08 / 2.19797e+08 N/m, p = 0.74"
+grep -v extended_dtp_before_switch "$cond/finite7_levels2-5/convergence_solutions.csv" > "$work/cond_finite7_seven.csv"
+analyse "$src/cases/chen2021.toml" "$work/cond_finite7_seven.csv" cond_finite7_seven
+expect "$work/cond_finite7_seven.log" "level 3: largest GCI over 7 of 8 sentinels = 0.375 %"
+echo "chen2021, condensed (finite sliding, 7 deg): no level certified (L3 1.715 % before P; the other seven <= 0.375 %)"
+analyse "$src/cases/chen2021.toml" "$cond/levels2-5/convergence_solutions.csv" cond_small10
+expect "$work/cond_small10.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 3)"
+expect "$work/cond_small10.log" "level 3: largest GCI over 8 of 8 sentinels = 0.992 %"
+analyse "$src/cases/chen2021.toml" "$cond/levels0-4/convergence_solutions.csv" cond_small10_04
+expect "$work/cond_small10_04.log" "No level reached GCI <= 1 % at every sentinel"
+expect "$work/cond_small10_04.log" "level 3: largest GCI over 8 of 8 sentinels = 1.549 %"
+echo "chen2021, condensed (small sliding, 10 deg): levels 2-5 certify level 3 (0.992 %), levels 0-4 none (1.549 %)"
+
 # A level below the certified one is flagged with the level to use; a finer one gets a note.
-study=$src/reports/results/chen2021_c025/ccx_penalty/convergence_solutions.csv
+study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 for lv in 0 3; do
   { cat "$src/cases/chen2021_c025.toml"; printf '\n[fem]\nlevel = %s\n' "$lv"; } > "$work/L$lv.toml"
   analyse "$work/L$lv.toml" "$study" "L$lv"

@@ -4,11 +4,11 @@
 set -u
 gearval=$1 src=$2 work=$3
 rm -rf "$work" && mkdir -p "$work"
-GEARVAL_CCX=/bin/true "$gearval" fem "$src/cases/chen2021_c025.toml" --contact-solver ccx --penalty-factor 30 \
+GEARVAL_CCX=/bin/true "$gearval" fem "$src/cases/chen2021_c025.toml" --contact-solver condensed --penalty-factor 30 \
   --theta 0.1 --level 0 --out "$work/o" > "$work/log" 2>&1
 f="$work/o/case_resolved.toml"
 fail=0
-grep -qx 'contact_solver = "ccx"' "$f" || { echo "FAIL: contact_solver override not in $f"; fail=1; }
+grep -qx 'contact_solver = "condensed"' "$f" || { echo "FAIL: contact_solver override not in $f"; fail=1; }
 grep -qx 'penalty_factor = 30.0' "$f" || { echo "FAIL: penalty_factor override not in $f"; fail=1; }
 "$gearval" fem "$src/cases/chen2021_c025.toml" --contact-solver nonsense --theta 0.1 --out "$work/bad" > "$work/bad.log" 2>&1
 rc=$?

@@ -59,24 +59,24 @@ void check_against_gold(const gearval::CsvData& now, const gearval::CsvData& gol
 
 }  // namespace
 
-TEST_CASE("FE regression against gold values: ccx penalty contact (chen2021_c025, level 0)",
+TEST_CASE("FE regression against gold values: ccx penalty contact, the default (chen2021_c025, level 0)",
           "[fem][regression][requires_ccx]") {
-  // Requirement: later runs of the ccx contact path reproduce its reviewed reference within tolerance.
+  // Requirement: later runs of the default FE chain reproduce its reviewed reference within tolerance.
   const auto gold = read_gold("chen2021_c025_L0.csv");
   const fs::path out = solve("regression_ccx", " --contact-solver ccx");
   check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
 }
 
-TEST_CASE("FE regression against gold values: the default, condensed contact (chen2021_c025, level 0)",
+TEST_CASE("FE regression against gold values: condensed contact (chen2021_c025, level 0)",
           "[fem][regression][requires_ccx][condensed]") {
-  // Requirement: the default FE chain reproduces its reviewed reference within tolerance, and it
+  // Requirement: the condensed contact solver reproduces its reviewed reference within tolerance, and it
   // agrees with the independent formulation, ccx's own surface-to-surface penalty contact on the
   // same meshes, within 1 % (measured -0.47 ... +0.44 %; their difference shrinks with refinement,
   // fem/README.md "Condensed contact"), with the same FE zones; the condensed solve's own checks
   // pass, including ccx's re-solve at the first position.
   const auto gold = read_gold("chen2021_c025_L0_condensed.csv");
   const auto ccx = read_gold("chen2021_c025_L0.csv");
-  const fs::path out = solve("regression_condensed", "");
+  const fs::path out = solve("regression_condensed", " --contact-solver condensed");
   const auto now = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
   check_against_gold(now, gold);
   REQUIRE(now.rows.size() == ccx.rows.size());
@@ -105,7 +105,9 @@ TEST_CASE("fem.condensed_corner_angle_deg decides whether chen2021's undercut li
     const fs::path dir = root / fmt::format("a{}", angle_deg);
     const fs::path case_file = root / fmt::format("a{}.toml", angle_deg);
     gearval::write_file_atomic(case_file, gearval::read_file(fs::path(GEARVAL_SOURCE_DIR) / "cases/chen2021.toml") +
-                                              fmt::format("\n[fem]\ncondensed_corner_angle_deg = {}\n", angle_deg));
+                                              fmt::format("\n[fem]\ncontact_solver = \"condensed\"\n"
+                                                          "condensed_corner_angle_deg = {}\n",
+                                                          angle_deg));
     const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + case_file.string() +
                             " --theta 0.0078539816339744835 --level 0 -j 1 --out " + dir.string() + " > " +
                             dir.string() + ".log 2>&1";

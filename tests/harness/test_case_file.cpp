@@ -78,14 +78,15 @@ TEST_CASE("Wrong types, ranges and choices are errors naming the key", "[case]")
 }
 
 TEST_CASE("The contact solver's options: defaults, overrides and range", "[case][fem]") {
-  // Defaults since session 16 (cases/README.md): condensed contact, finite sliding, corners above 7 deg.
+  // Defaults (cases/README.md): ccx's contact; for the condensed solver (session 16) finite sliding
+  // and corners above 7 deg.
   const Case d = parse_case("", "empty.toml");
-  CHECK(d.fem.contact_solver == gearval::fem::ContactSolver::condensed);
+  CHECK(d.fem.contact_solver == gearval::fem::ContactSolver::ccx);
   CHECK(d.fem.condensed_finite_sliding);
   CHECK(d.fem.condensed_corner_angle == Approx(7.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
-  const Case c = parse_case("[fem]\ncontact_solver = \"ccx\"\ncondensed_sliding = \"small\"\n"
+  const Case c = parse_case("[fem]\ncontact_solver = \"condensed\"\ncondensed_sliding = \"small\"\n"
                             "condensed_corner_angle_deg = 10\n", "c.toml");
-  CHECK(c.fem.contact_solver == gearval::fem::ContactSolver::ccx);
+  CHECK(c.fem.contact_solver == gearval::fem::ContactSolver::condensed);
   CHECK_FALSE(c.fem.condensed_finite_sliding);
   CHECK(c.fem.condensed_corner_angle == Approx(10.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
   CHECK_THROWS_AS(parse_case("[fem]\ncondensed_corner_angle_deg = 95\n", "bad.toml"), gearval::InputError);
@@ -94,7 +95,7 @@ TEST_CASE("The contact solver's options: defaults, overrides and range", "[case]
 
 TEST_CASE("The GCI study's levels and reference are checked and applied", "[case][fem]") {
   const Case d = parse_case("", "empty.toml");
-  CHECK(d.fem.convergence_levels == std::vector<int>{2, 3, 4, 5});
+  CHECK(d.fem.convergence_levels == std::vector<int>{0, 1, 2, 3, 4});
   CHECK(d.fem.gci_reference == gearval::fem::GciReference::finest_triplet);
   const Case c = parse_case("[fem]\nconvergence_levels = [3, 1, 2, 2]\ngci_reference = \"own_triplet\"\n", "c.toml");
   CHECK(c.fem.convergence_levels == std::vector<int>{1, 2, 3});  // sorted, duplicates dropped
