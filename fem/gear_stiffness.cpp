@@ -788,7 +788,7 @@ double first_increment(const Case& c, const analytic::GearPair& pair, double the
 
 double expected_peak_memory_mb(int level, ContactSolver solver) {
   static constexpr double ccx[] = {449, 704, 1183, 2145, 4088};
-  static constexpr double condensed[] = {292, 292, 425, 919, 1700, 3387};
+  static constexpr double condensed[] = {292, 292, 425, 902, 1700, 3387};
   const auto peak = [level](const double* measured, int finest) {
     if (level <= finest) return measured[std::max(level, 0)];
     return measured[finest] * std::pow(1.9, level - finest);
