@@ -654,9 +654,12 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
           "slid up to {:.1f} um; the small-sliding linearisation is strained here)",
           res.sliding_gap * 1e6, res.sliding * 1e6));
     if (res.master_penetration < -0.5e-6)
-      res.warnings.push_back(fmt::format("condensed contact: master node {} lies {:.2f} um inside the slave surface on "
-                                         "the deformed geometry (a master corner below fem.condensed_corner_angle_deg?)",
-                                         res.master_penetration_node, -res.master_penetration * 1e6));
+      res.warnings.push_back(fmt::format(
+          "condensed contact: master node {} lies {:.2f} um inside the slave surface on the deformed geometry ({})",
+          res.master_penetration_node, -res.master_penetration * 1e6,
+          rq.finite_sliding ? "a master corner turning less than fem.condensed_corner_angle_deg?"
+                            : "the small-sliding linearisation, or a master corner turning less than "
+                              "fem.condensed_corner_angle_deg"));
   }
   const double own_s = since(t_solve);
 
