@@ -757,6 +757,15 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
                        st.load, st.amplitude, st.active, fmt::join(st.pair_force, " / "), st.master_gap,
                        st.master_gap_node, st.master_gap_g0);
   log += fmt::format("QP iterations {}\n", res.qp_iterations);
+  {  // where the middle load is carried: a concentrated contact shows as one constraint with most of it
+    const CondensedState& st = res.states[res.states.size() / 2];
+    log += "contacts at the middle load (slave node of the constraint, x y [m], force [N]):";
+    for (std::size_t j = 0; j < st.force.size(); ++j)
+      if (st.force[j] > 0)
+        log += fmt::format(" {} ({:.6e} {:.6e}) {:.2f};", potential[active[j]].slave, st.position[j][0],
+                           st.position[j][1], st.force[j]);
+    log += "\n";
+  }
   if (rq.finite_sliding)
     log += fmt::format("finite sliding: {} re-projection pass(es), the last moved a contact point by {:.3e} m\n",
                        res.sliding_iterations, res.sliding_shift);
