@@ -642,8 +642,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     // cross the slave surface; measured exactly on the deformed geometry, this is what they do.
     res.master_penetration_node = 0;
     for (const auto& c : reverse) {
-      const auto [gap, slide] = exact_gap(c.slave, c.slave_body, other_surface(c), X(c.slave));
-      (void)slide;
+      const double gap = exact_gap(c.slave, c.slave_body, other_surface(c), X(c.slave)).first;
       if (gap < res.master_penetration) res.master_penetration = gap, res.master_penetration_node = c.slave;
     }
     // 0.5 um is ~1.5 % of the mesh approach at the case load (~35 um), far above the 0.1 um seen on

@@ -787,14 +787,12 @@ double first_increment(const Case& c, const analytic::GearPair& pair, double the
 }
 
 double expected_peak_memory_mb(int level, ContactSolver solver) {
-  static constexpr double ccx[] = {449, 704, 1183, 2145, 4088};
-  static constexpr double condensed[] = {292, 292, 425, 902, 1700, 3387};
-  const auto peak = [level](const double* measured, int finest) {
-    if (level <= finest) return measured[std::max(level, 0)];
-    return measured[finest] * std::pow(1.9, level - finest);
-  };
-  return solver == ContactSolver::ccx ? peak(ccx, static_cast<int>(std::size(ccx)) - 1)
-                                      : peak(condensed, static_cast<int>(std::size(condensed)) - 1);
+  static const std::vector<double> ccx = {449, 704, 1183, 2145, 4088};
+  static const std::vector<double> condensed = {292, 292, 425, 902, 1700, 3387};
+  const std::vector<double>& measured = solver == ContactSolver::ccx ? ccx : condensed;
+  const int finest = static_cast<int>(measured.size()) - 1;
+  if (level <= finest) return measured[static_cast<std::size_t>(std::max(level, 0))];
+  return measured.back() * std::pow(1.9, level - finest);
 }
 
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas) {

@@ -71,7 +71,7 @@ TEST_CASE("FE regression against gold values: condensed contact (chen2021_c025, 
           "[fem][regression][requires_ccx][condensed]") {
   // Requirement: the condensed contact solver reproduces its reviewed reference within tolerance, and it
   // agrees with the independent formulation, ccx's own surface-to-surface penalty contact on the
-  // same meshes, within 1 % (measured -0.47 ... +0.44 %; their difference shrinks with refinement,
+  // same meshes, within 1 % (measured -0.37 ... +0.46 %; their difference shrinks with refinement,
   // fem/README.md "Condensed contact"), with the same FE zones; the condensed solve's own checks
   // pass, including ccx's re-solve at the first position.
   const auto gold = read_gold("chen2021_c025_L0_condensed.csv");

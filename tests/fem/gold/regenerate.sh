@@ -3,8 +3,8 @@
 #
 #   tests/fem/gold/regenerate.sh condensed|ccx [--approve]   (GEARVAL=path/to/gearval, default build/harness/gearval)
 #
-# condensed (the default fem.contact_solver) -> chen2021_c025_L0_condensed.csv; ccx (penalty contact
-# in ccx) -> chen2021_c025_L0.csv.
+# ccx (penalty contact in ccx, the default fem.contact_solver) -> chen2021_c025_L0.csv; condensed ->
+# chen2021_c025_L0_condensed.csv.
 # Without --approve: solves the regression positions into tests/fem/gold/candidate/ (not committed)
 # and prints old vs new k per position. Review that table (and candidate/tvms_fem.csv: checks must
 # be "ok"), then rerun with --approve to copy the candidate over the gold file and commit it with a
@@ -34,7 +34,7 @@ rm -rf "$cand"
 "$gearval" fem "$root/cases/chen2021_c025.toml" --contact-solver "$solver" --out "$cand" --theta "$thetas" \
   --level "$level" -j 1
 if [ -f "$gold" ]; then
-  /usr/bin/python3 - "$gold" "$cand/tvms_fem.csv" <<'PY'
+  python3 - "$gold" "$cand/tvms_fem.csv" <<'PY'
 import csv, sys
 old = {r["theta_rad"]: r for r in csv.DictReader(open(sys.argv[1]))}
 for r in csv.DictReader(open(sys.argv[2])):
