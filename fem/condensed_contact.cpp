@@ -153,6 +153,12 @@ struct Constraint {
   double g0 = 0;
   int slave_body = 0;
   bool at_vertex = false;  // the nearest master point is a vertex (normal: its pseudo-normal)
+  // Mortar (segment-to-segment) row: the gap is the mean over the slave node's two edges, weighted
+  // by its shape function, of the distance along each edge's normal to the master; `terms` is its
+  // sensitivity to each body's nodal displacements (the node-to-segment fields above stay for the
+  // diagnostics: the node's own projection).
+  bool mortar = false;
+  std::array<std::vector<std::pair<int, Vec>>, 2> terms;
 };
 
 // A gear's condensed view: factorised stiffness and the displacement columns at the nodes of
@@ -177,6 +183,7 @@ struct GearSystem {
 // The constraint's load pattern on one gear (the gap's sensitivity to that gear's nodal
 // displacements): +n at the slave node, -w n at the master nodes.
 std::vector<std::pair<int, Vec>> pattern(const Constraint& c, int body) {
+  if (c.mortar) return c.terms[body];
   if (body == c.slave_body) return {{c.slave, c.n}};
   return {{c.master_a, {-c.wa * c.n.x, -c.wa * c.n.y}}, {c.master_b, {-c.wb * c.n.x, -c.wb * c.n.y}}};
 }
@@ -264,10 +271,93 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     }
     return corners;
   };
+  // Mortar rows (rq.mortar) of pair p's slave nodes on the geometry pos(node, body): each slave
+  // edge is cut where the master's vertices project onto it, and every piece is integrated by
+  // 2-point Gauss (exact: shape function times a linear gap). A Gauss point's ray along its edge's
+  // outward normal hits the nearest master edge that faces it within rq.mortar_facing_angle; a
+  // point without one adds nothing (a tip face beside a loaded corner). The row is normalised by
+  // the node's overlap length, so its multiplier is a force [N] and its gap a mean gap [m].
+  const double facing_cos = std::cos(rq.mortar_facing_angle);
+  auto cross = [](Vec a, Vec b) { return a.x * b.y - a.y * b.x; };
+  auto apply_mortar = [&](std::vector<Constraint>& cs, std::size_t p, auto&& pos) {
+    const auto& cp = rq.pairs[p];
+    const int sb = cp.slave_body, mb = 1 - sb;
+    struct Row {
+      double overlap = 0;
+      std::map<int, Vec> terms[2];
+    };
+    std::map<int, Row> rows;
+    std::vector<std::array<int, 2>> master;
+    std::vector<std::array<Vec, 2>> mx;
+    for (const auto& f : mesh.surfaces.at(cp.master_surface)) {
+      master.push_back(edge_of(f));
+      mx.push_back({pos(master.back()[0], mb), pos(master.back()[1], mb)});
+    }
+    const double gauss = 1 / std::sqrt(3.0);
+    for (const auto& f : mesh.surfaces.at(cp.slave_surface)) {
+      const auto [a, b] = edge_of(f);
+      const Vec A = pos(a, sb), B = pos(b, sb);
+      const double L = std::hypot(B.x - A.x, B.y - A.y);
+      const Vec tau{(B.x - A.x) / L, (B.y - A.y) / L}, n{tau.y, -tau.x}, nu{-n.x, -n.y};
+      std::vector<double> cuts{0.0, 1.0};
+      for (const auto& e : mx)
+        for (const Vec& V : e) {
+          const double xi = ((V.x - A.x) * tau.x + (V.y - A.y) * tau.y) / L;
+          if (xi > 0 && xi < 1 && std::abs((V.x - A.x) * n.x + (V.y - A.y) * n.y) < 20 * L) cuts.push_back(xi);
+        }
+      std::sort(cuts.begin(), cuts.end());
+      for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+        const double x0 = cuts[k], x1 = cuts[k + 1];
+        if (x1 - x0 < 1e-12) continue;
+        for (double gp : {-gauss, gauss}) {
+          const double xi = 0.5 * (x0 + x1) + 0.5 * (x1 - x0) * gp, w = 0.5 * (x1 - x0) * L;
+          const Vec P{A.x + xi * (B.x - A.x), A.y + xi * (B.y - A.y)};
+          double best = std::numeric_limits<double>::infinity(), hit_s = 0;
+          std::size_t hit = 0;
+          for (std::size_t j = 0; j < mx.size(); ++j) {
+            const Vec C = mx[j][0], e{mx[j][1].x - C.x, mx[j][1].y - C.y};
+            const double le = std::hypot(e.x, e.y), den = cross(n, e);
+            if (!(le > 0) || std::abs(den) < 1e-12 * le) continue;
+            // Facing: the master edge's outward normal (e.y, -e.x)/le against the slave's.
+            if (-(e.y * n.x - e.x * n.y) / le < facing_cos) continue;
+            const Vec r{C.x - P.x, C.y - P.y};
+            const double t = cross(r, e) / den, sj = cross(r, n) / den;
+            if (sj < 0 || sj > 1 || std::abs(t) >= best) continue;
+            best = std::abs(t), hit = j, hit_s = sj;
+          }
+          if (!std::isfinite(best)) continue;
+          for (const auto& [node, N] : {std::pair{a, 1 - xi}, std::pair{b, xi}}) {
+            Row& row = rows[node];
+            row.overlap += N * w;
+            for (const auto& [k2, M] : {std::pair{a, 1 - xi}, std::pair{b, xi}})
+              row.terms[sb][k2].x += N * M * w * nu.x, row.terms[sb][k2].y += N * M * w * nu.y;
+            for (const auto& [k2, M] : {std::pair{master[hit][0], 1 - hit_s}, std::pair{master[hit][1], hit_s}})
+              row.terms[mb][k2].x -= N * M * w * nu.x, row.terms[mb][k2].y -= N * M * w * nu.y;
+          }
+        }
+      }
+    }
+    for (Constraint& c : cs) {
+      if (c.pair != static_cast<int>(p) || c.slave_body != sb) continue;
+      auto it = rows.find(c.slave);
+      c.mortar = it != rows.end() && it->second.overlap > 0;
+      if (!c.mortar) continue;  // no master facing it: node-to-segment (far from contact)
+      c.g0 = 0;
+      for (int body = 0; body < 2; ++body) {
+        c.terms[body].clear();
+        for (const auto& [node, v] : it->second.terms[body]) {
+          const Vec w{v.x / it->second.overlap, v.y / it->second.overlap};
+          c.terms[body].push_back({node, w});
+          c.g0 += w.x * X(node).x + w.y * X(node).y;  // the row on the undeformed coordinates
+        }
+      }
+    }
+  };
   std::vector<Constraint> potential, reverse;
   for (std::size_t p = 0; p < rq.pairs.size(); ++p) {
     const auto& cp = rq.pairs[p];
-    const auto fwd = project(cp.slave_surface, cp.master_surface, static_cast<int>(p), cp.slave_body);
+    auto fwd = project(cp.slave_surface, cp.master_surface, static_cast<int>(p), cp.slave_body);
+    if (rq.mortar) apply_mortar(fwd, p, [&](int node, int) { return X(node); });
     const auto back = project(cp.master_surface, cp.slave_surface, static_cast<int>(p), 1 - cp.slave_body);
     const auto corners = convex_corners(cp.master_surface);
     potential.insert(potential.end(), fwd.begin(), fwd.end());
@@ -533,6 +623,25 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         shift = std::max(shift, std::hypot(Q.x - P.x, Q.y - P.y));
       }
     }
+    if (rq.mortar) {
+      // The mortar rows on the deformed geometry; a row's move: its master centroid (undeformed
+      // coordinates, weighted by the master terms' magnitudes).
+      for (std::size_t p = 0; p < rq.pairs.size(); ++p) apply_mortar(updated, p, position);
+      auto centroid = [&](const Constraint& c) {
+        Vec q;
+        double sum = 0;
+        for (const auto& [node, w] : c.terms[1 - c.slave_body]) {
+          const double m = std::hypot(w.x, w.y);
+          q.x += m * X(node).x, q.y += m * X(node).y, sum += m;
+        }
+        return Vec{q.x / sum, q.y / sum};
+      };
+      for (std::size_t i = 0; i < np; ++i)
+        if (in_contact[i] > 0 && potential[i].mortar && updated[i].mortar) {
+          const Vec P = centroid(potential[i]), Q = centroid(updated[i]);
+          shift = std::max(shift, std::hypot(Q.x - P.x, Q.y - P.y));
+        }
+    }
     res.sliding_shift = shift;
     if (shift < rq.sliding_tolerance) break;
     if (res.sliding_iterations == 8) {
@@ -680,7 +789,8 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       if (const int i = G.free_row(node, 2); i >= 0) load[i] += v.y;
     }
     // Support force R_c = K_cf u_f - f_c (a load on a clamped dof goes straight into the support).
-    Eigen::VectorXd reaction = G.kbf * G.ldlt.solve(load);
+    const Eigen::VectorXd internal = G.kbf * G.ldlt.solve(load);
+    Eigen::VectorXd reaction = internal;
     for (std::size_t k = 0; k < G.bore_dofs.size(); ++k) {
       auto it = f.find(G.bore_dofs[k][0]);
       if (it != f.end()) reaction[static_cast<Eigen::Index>(k)] -= G.bore_dofs[k][1] == 1 ? it->second.x : it->second.y;
@@ -720,8 +830,8 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       umax = std::max(umax, std::hypot(ux, uy));
     }
     const DatBlock& RF = *run.dat.find("forces", "FIXED", 1.0);
-    // ccx's RF of a free dof is its internal force (the load of a loaded node on a symmetry line):
-    // compare the clamped dofs only.
+    // ccx's RF is the internal force K u, also at a clamped dof that carries a contact load (a
+    // mortar row's slave node on the Hertz model's symmetry line): compare that, clamped dofs only.
     std::map<std::array<int, 2>, double> rf;
     for (std::size_t i = 0; i < RF.ids.size(); ++i)
       for (int d = 0; d < 2; ++d) rf[{RF.ids[i], d + 1}] = RF.values[i][d];
@@ -730,7 +840,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       if (it == rf.end())
         throw ToolError(fmt::format("ccx job '{}' printed no reaction at node {} (log: {})", job.name,
                                     G.bore_dofs[k][0], (job.dir / "stdout.txt").string()));
-      const double mine = reaction[static_cast<Eigen::Index>(k)];
+      const double mine = internal[static_cast<Eigen::Index>(k)];
       dr = std::max(dr, std::abs(it->second - mine));
       rmax = std::max(rmax, std::abs(mine));
     }

@@ -87,6 +87,13 @@ struct CondensedRequest {
   // corner_angle_deg): meshed involute vertices turn up to 6.1 deg (level 0), an undercut lip 9.6,
   // a tooth tip corner ~57.
   double corner_angle = 7.0 * 3.14159265358979323846 / 180.0;
+  // Mortar (segment-to-segment) rows for the slave nodes instead of node-to-segment ones: a slave
+  // node's gap is its shape-function-weighted mean gap over its edges, so a loaded slave corner
+  // spreads its force over the master under its edge instead of pressing one point (fem/README.md,
+  // "Mortar rows"). Gauss points whose slave edge faces the master at more than
+  // mortar_facing_angle [rad] add nothing (flank on flank: < 5 deg; a tooth tip face: ~60).
+  bool mortar = false;
+  double mortar_facing_angle = 30.0 * 3.14159265358979323846 / 180.0;
 };
 
 struct CondensedState {

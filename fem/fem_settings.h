@@ -50,6 +50,9 @@ struct FemSettings {
   // Condensed solver: a vertex of a contact surface that turns outward by more than this [rad] is a
   // convex corner, constrained against the other surface too (fem/README.md, "Condensed contact").
   double condensed_corner_angle = 7.0 * 3.14159265358979323846 / 180.0;
+  // Condensed solver: node-to-segment rows for the slave nodes, or mortar (segment-to-segment) rows
+  // (fem/README.md, "Mortar rows").
+  bool condensed_mortar = false;
   bool contact_auto = false;  // true: formulation from the element order (fem.md §2) ...
   ContactFormulation contact = ContactFormulation::surface_to_surface;  // ... else this one
   ContactExtent contact_extent = ContactExtent::tooth;

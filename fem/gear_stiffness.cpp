@@ -359,6 +359,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     cr.ccx_recheck = rq.ccx_recheck;
     cr.finite_sliding = c.fem.condensed_finite_sliding;
     cr.corner_angle = c.fem.condensed_corner_angle;
+    cr.mortar = c.fem.condensed_mortar;
     const CondensedResult cres = solve_condensed(mesh, cr);
     r.warnings.insert(r.warnings.end(), cres.warnings.begin(), cres.warnings.end());
     r.nodes = static_cast<int>(mesh.nodes.size());

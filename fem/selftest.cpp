@@ -156,7 +156,7 @@ HertzResult hertz_line_contact(const std::filesystem::path& dir, double radius, 
 
 HertzResult hertz_line_contact_condensed(const std::filesystem::path& dir, double radius, double load_per_length,
                                          double youngs_modulus, double poisson_ratio, double size_at_contact,
-                                         bool finite_sliding) {
+                                         bool finite_sliding, bool mortar) {
   const double width = hertz_body_size * radius, height = hertz_body_size * radius, t = hertz_thickness;
   const meshing::Mesh mesh = hertz_mesh(radius, width, height, size_at_contact, 60, 40);
   CondensedRequest rq;
@@ -175,6 +175,7 @@ HertzResult hertz_line_contact_condensed(const std::filesystem::path& dir, doubl
   rq.loads = {0.5 * load_per_length * t};  // half model
   rq.timeout_s = 300;
   rq.finite_sliding = finite_sliding;
+  rq.mortar = mortar;
   const CondensedResult c = solve_condensed(mesh, rq);
 
   HertzResult r;

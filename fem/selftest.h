@@ -40,6 +40,6 @@ HertzResult hertz_line_contact(const std::filesystem::path& dir, double radius, 
 // ccx re-solves both bodies as a check. P in the result comes from the block's reactions.
 HertzResult hertz_line_contact_condensed(const std::filesystem::path& dir, double radius, double load_per_length,
                                          double youngs_modulus, double poisson_ratio, double size_at_contact,
-                                         bool finite_sliding = false);
+                                         bool finite_sliding = false, bool mortar = false);
 
 }  // namespace gearval::fem

@@ -288,6 +288,13 @@ std::vector<CaseKey> build_schema() {
                      "corners turn ~57 deg, chen2021's undercut pinion lip 9.6 deg, meshed involute vertices "
                      "up to 6.1 deg at level 0; 10 up to session 16 left the lip out)",
                      "rad", deg, 0, 90, [](Case& c, double v) { c.fem.condensed_corner_angle = v; }));
+    s.push_back(choice("fem.condensed_constraints", "node_to_segment",
+                       "with fem.contact_solver = condensed: each slave node's gap is measured at the node "
+                       "(node_to_segment) or as its shape-function-weighted mean over its edges (mortar, "
+                       "segment-to-segment: a loaded slave corner spreads over the master under its edge)",
+                       {"node_to_segment", "mortar"}, [](Case& c, const std::string& v) {
+                         c.fem.condensed_mortar = v == "mortar";
+                       }));
     s.push_back(choice("fem.load_control", "auto",
                        "pinion hub load: auto (torque for node_to_surface, rotation for surface_to_surface "
                        "contact), torque T, or rotation (prescribed rotations bracketing T; torque from the "

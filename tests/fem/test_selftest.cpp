@@ -52,10 +52,12 @@ TEST_CASE("2-D Hertz line contact: half-width and peak pressure within 3 %", "[f
 TEST_CASE("2-D Hertz line contact through the condensed solver: within 3 %", "[fem][requires_ccx][condensed]") {
   // Requirement: the condensed contact (ccx's stiffness matrices, exact node-to-segment contact
   // solved by gearval) reproduces Hertz for the same cylinder on a flat, P = 3e5 N/m.
-  for (bool finite : {false, true}) {
-    const auto r = hertz_line_contact_condensed(work(finite ? "condensed_finite" : "condensed"), 0.01, 3e5, 210e9, 0.3,
-                                                1e-5, finite);
-    INFO("finite sliding " << finite << ": P " << r.load_per_length << " N/m, b " << r.half_width << " (exact "
+  for (bool finite : {false, true})
+  for (bool mortar : {false, true}) {
+    const auto r = hertz_line_contact_condensed(
+        work(std::string(finite ? "condensed_finite" : "condensed") + (mortar ? "_mortar" : "")), 0.01, 3e5, 210e9, 0.3,
+        1e-5, finite, mortar);
+    INFO("finite sliding " << finite << ", mortar " << mortar << ": P " << r.load_per_length << " N/m, b " << r.half_width << " (exact "
                            << r.exact_half_width << "), p0 " << r.peak_pressure << " (exact " << r.exact_peak_pressure << "), nodes " << r.contact_nodes);
     CHECK(r.load_per_length == near(3e5, 1e-6));  // the block's reactions balance the load
     CHECK(r.half_width == near(r.exact_half_width, 0.03));

@@ -84,13 +84,16 @@ TEST_CASE("The contact solver's options: defaults, overrides and range", "[case]
   CHECK(d.fem.contact_solver == gearval::fem::ContactSolver::ccx);
   CHECK(d.fem.condensed_finite_sliding);
   CHECK(d.fem.condensed_corner_angle == Approx(7.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
+  CHECK_FALSE(d.fem.condensed_mortar);
   const Case c = parse_case("[fem]\ncontact_solver = \"condensed\"\ncondensed_sliding = \"small\"\n"
-                            "condensed_corner_angle_deg = 10\n", "c.toml");
+                            "condensed_corner_angle_deg = 10\ncondensed_constraints = \"mortar\"\n", "c.toml");
+  CHECK(c.fem.condensed_mortar);
   CHECK(c.fem.contact_solver == gearval::fem::ContactSolver::condensed);
   CHECK_FALSE(c.fem.condensed_finite_sliding);
   CHECK(c.fem.condensed_corner_angle == Approx(10.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
   CHECK_THROWS_AS(parse_case("[fem]\ncondensed_corner_angle_deg = 95\n", "bad.toml"), gearval::InputError);
   CHECK_THROWS_AS(parse_case("[fem]\ncondensed_sliding = \"large\"\n", "bad.toml"), gearval::InputError);
+  CHECK_THROWS_AS(parse_case("[fem]\ncondensed_constraints = \"nts\"\n", "bad.toml"), gearval::InputError);
 }
 
 TEST_CASE("The GCI study's levels and reference are checked and applied", "[case][fem]") {
