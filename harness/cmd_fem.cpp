@@ -441,7 +441,9 @@ void run_fem(const FemOptions& o) {
   if (!o.from_solutions.empty() && o.levels.empty()) levels_text = "the levels of " + o.from_solutions;
   const bool condensed = c.fem.contact_solver == fem::ContactSolver::condensed;
   const std::string contact_text =
-      condensed ? std::string("condensed (exact node-to-segment contact on ccx's gear stiffness matrices, torque T)")
+      condensed ? fmt::format("condensed (exact {} contact on ccx's gear stiffness matrices, {} sliding, torque T)",
+                              c.fem.condensed_mortar ? "mortar" : "node-to-segment",
+                              c.fem.condensed_finite_sliding ? "finite" : "small")
                 : fmt::format("{} ({} control), penalty {} E/h", fem::contact_name(fem::contact_formulation(c)),
                               fem::load_control(c) == fem::LoadControl::rotation ? "rotation" : "torque",
                               c.fem.penalty_factor);

@@ -89,6 +89,36 @@ TEST_CASE("FE regression against gold values: condensed contact (chen2021_c025, 
   CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);
 }
 
+TEST_CASE("Condensed contact with mortar rows agrees with ccx's contact (chen2021_c025, level 0)",
+          "[fem][requires_ccx][condensed]") {
+  // Requirement: fem.condensed_constraints = "mortar" reaches the solver, and its k agrees with the
+  // independent formulation, ccx's surface-to-surface penalty contact on the same meshes (the ccx
+  // gold), within the 1 % the node-to-segment rows are held to, with the same FE zones and all
+  // checks passing.
+  const auto ccx = read_gold("chen2021_c025_L0.csv");
+  const fs::path case_file = fs::temp_directory_path() / ("gearval_fem_mortar_" + std::to_string(::getpid()) + ".toml");
+  gearval::write_file_atomic(case_file, gearval::read_file(fs::path(GEARVAL_SOURCE_DIR) / "cases/chen2021_c025.toml") +
+                                            "\n[fem]\ncondensed_constraints = \"mortar\"\n");
+  const fs::path out = fs::temp_directory_path() / ("gearval_fem_mortar_" + std::to_string(::getpid()));
+  fs::remove_all(out);
+  const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + case_file.string() + " --contact-solver condensed --out " +
+                          out.string() + " --theta " + positions + " --level 0 -j 1 > " + out.string() + ".log 2>&1";
+  INFO("command: " << cmd);
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  const auto now = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
+  REQUIRE(now.rows.size() == ccx.rows.size());
+  for (std::size_t i = 0; i < ccx.rows.size(); ++i) {
+    INFO("against ccx: row " << i << " theta " << ccx.rows[i][ccx.column("theta_rad")] << ", k " << now.number(i, "k_N_per_m")
+                             << " / " << ccx.number(i, "k_N_per_m"));
+    CHECK(now.number(i, "k_N_per_m") == gearval::test::near(ccx.number(i, "k_N_per_m"), 1e-2));
+    CHECK(now.rows[i][now.column("zone_fe")] == ccx.rows[i][ccx.column("zone_fe")]);
+    CHECK(now.rows[i][now.column("checks")] == "ok");
+  }
+  const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
+  CHECK(first.find("slave rows: mortar") != std::string::npos);
+  CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);
+}
+
 TEST_CASE("fem.condensed_corner_angle_deg decides whether chen2021's undercut lip is a constrained corner",
           "[fem][requires_ccx][condensed]") {
   // Requirement: the option reaches the solver, and at 7 deg (the default) the pinion's lip, which
