@@ -28,14 +28,15 @@ gearval::CsvData read_gold(const std::string& name) {
   return gearval::parse_csv(gearval::read_file(f), f.string());
 }
 
-// Solves the regression positions at level 0 with `extra` arguments; returns the output directory.
-fs::path solve(const std::string& tag, const std::string& extra) {
+// Solves the regression positions at level 0 with `extra` arguments (of chen2021_c025 unless another
+// case file is given); returns the output directory.
+fs::path solve(const std::string& tag, const std::string& extra,
+               const std::string& case_file = std::string(GEARVAL_SOURCE_DIR) + "/cases/chen2021_c025.toml") {
   // Per-process directory: two checkouts testing at once must not share it.
   const fs::path out = fs::temp_directory_path() / ("gearval_fem_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(out);
-  const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + GEARVAL_SOURCE_DIR + "/cases/chen2021_c025.toml" +
-                          extra + " --out " + out.string() + " --theta " + positions + " --level 0 -j 1 > " +
-                          out.string() + ".log 2>&1";
+  const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + case_file + extra + " --out " + out.string() +
+                          " --theta " + positions + " --level 0 -j 1 > " + out.string() + ".log 2>&1";
   INFO("command: " << cmd);
   REQUIRE(std::system(cmd.c_str()) == 0);
   return out;
@@ -99,12 +100,7 @@ TEST_CASE("Condensed contact with mortar rows agrees with ccx's contact (chen202
   const fs::path case_file = fs::temp_directory_path() / ("gearval_fem_mortar_" + std::to_string(::getpid()) + ".toml");
   gearval::write_file_atomic(case_file, gearval::read_file(fs::path(GEARVAL_SOURCE_DIR) / "cases/chen2021_c025.toml") +
                                             "\n[fem]\ncondensed_constraints = \"mortar\"\n");
-  const fs::path out = fs::temp_directory_path() / ("gearval_fem_mortar_" + std::to_string(::getpid()));
-  fs::remove_all(out);
-  const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + case_file.string() + " --contact-solver condensed --out " +
-                          out.string() + " --theta " + positions + " --level 0 -j 1 > " + out.string() + ".log 2>&1";
-  INFO("command: " << cmd);
-  REQUIRE(std::system(cmd.c_str()) == 0);
+  const fs::path out = solve("mortar", " --contact-solver condensed", case_file.string());
   const auto now = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
   REQUIRE(now.rows.size() == ccx.rows.size());
   for (std::size_t i = 0; i < ccx.rows.size(); ++i) {
