@@ -136,6 +136,21 @@ expect "$work/cond_small10_04.log" "No level reached GCI <= 1 % at every sentine
 expect "$work/cond_small10_04.log" "level 3: largest GCI over 8 of 8 sentinels = 1.549 %"
 echo "chen2021, condensed (small sliding, 10 deg): levels 2-5 certify level 3 (0.992 %), levels 0-4 none (1.549 %)"
 
+# Session 17: condensed with mortar rows and a 0.05 mm tip edge round (not the defaults; the round's
+# mesh quality is below the mesh test's limit): levels 2-5 certify level 3 (0.959 %, at theta = 0 where
+# the 5/4/3 order sits at its floor), the tip-corner sentinel before P no longer limits (p = 0.5 too, 0.72 %).
+mr=$work/mortar_round.toml
+{ cat "$src/cases/chen2021.toml"
+  printf '\n[fem]\ncontact_solver = "condensed"\ncondensed_constraints = "mortar"\nconvergence_levels = [2, 3, 4, 5]\n'
+  printf '\n[mesh]\ntip_edge_radius_mm = 0.05\n'; } > "$mr"
+analyse "$mr" "$cond/mortar_round005_levels2-5/convergence_solutions.csv" cond_mortar_round
+expect "$work/cond_mortar_round.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 3)"
+expect "$work/cond_mortar_round.log" "level 2: largest GCI over 8 of 8 sentinels = 1.382 %"
+expect "$work/cond_mortar_round.log" "level 3: largest GCI over 8 of 8 sentinels = 0.959 %"
+expect "$work/cond_mortar_round.log" "switch_stp_to_dtp L5/4/3: k = 2.31172e+08 / 2.31450e+08 / 2.31464e+08 N/m, p = 0.50"
+expect "$work/cond_mortar_round.log" "extended_dtp_before_switch L5/4/3: k = 2.16600e+08 / 2.16778e+08 / 2.16887e+08 N/m, p = 0.50"
+echo "chen2021, condensed + mortar + 0.05 mm tip round: level 3 certified (0.959 %)"
+
 # A level below the certified one is flagged with the level to use; a finer one gets a note.
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 for lv in 0 3; do
