@@ -150,6 +150,17 @@ expect "$work/cond_mortar_round.log" "level 3: largest GCI over 8 of 8 sentinels
 expect "$work/cond_mortar_round.log" "switch_stp_to_dtp L5/4/3: k = 2.31172e+08 / 2.31450e+08 / 2.31464e+08 N/m, p = 0.50"
 expect "$work/cond_mortar_round.log" "extended_dtp_before_switch L5/4/3: k = 2.16600e+08 / 2.16778e+08 / 2.16887e+08 N/m, p = 0.50"
 echo "chen2021, condensed + mortar + 0.05 mm tip round: level 3 certified (0.959 %)"
+# chen2021_c025 in the same campaign: level 2 certified (0.764 %), level 3 0.481 % (after theta_d, p = 0.73).
+mr25=$work/mortar_round_c025.toml
+{ cat "$src/cases/chen2021_c025.toml"
+  printf '\n[fem]\ncontact_solver = "condensed"\ncondensed_constraints = "mortar"\nconvergence_levels = [2, 3, 4, 5]\n'
+  printf '\n[mesh]\ntip_edge_radius_mm = 0.05\n'; } > "$mr25"
+analyse "$mr25" "$src/reports/results/chen2021_c025/condensed_study/mortar_round005_campaign/convergence_solutions.csv" \
+  cond_mortar_round_c025
+expect "$work/cond_mortar_round_c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 2 (fem.level = 3)"
+expect "$work/cond_mortar_round_c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.764 %"
+expect "$work/cond_mortar_round_c025.log" "level 3: largest GCI over 8 of 8 sentinels = 0.481 %"
+echo "chen2021_c025, condensed + mortar + 0.05 mm tip round: level 2 certified (0.764 %), level 3 0.481 %"
 
 # A level below the certified one is flagged with the level to use; a finer one gets a note.
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
