@@ -299,6 +299,8 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       const Vec A = pos(a, sb), B = pos(b, sb);
       const double L = std::hypot(B.x - A.x, B.y - A.y);
       const Vec tau{(B.x - A.x) / L, (B.y - A.y) / L}, n{tau.y, -tau.x}, nu{-n.x, -n.y};
+      // Cuts from the master vertices near the edge only (within 20 edge lengths of its line): a
+      // farther master is far from contact, where the rows' inexact quadrature does not matter.
       std::vector<double> cuts{0.0, 1.0};
       for (const auto& e : mx)
         for (const Vec& V : e) {
@@ -326,13 +328,13 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
             best = std::abs(t), hit = j, hit_s = sj;
           }
           if (!std::isfinite(best)) continue;
+          auto add = [&nu](Vec& v, double s) { v.x += s * nu.x, v.y += s * nu.y; };
           for (const auto& [node, N] : {std::pair{a, 1 - xi}, std::pair{b, xi}}) {
             Row& row = rows[node];
             row.overlap += N * w;
-            for (const auto& [k2, M] : {std::pair{a, 1 - xi}, std::pair{b, xi}})
-              row.terms[sb][k2].x += N * M * w * nu.x, row.terms[sb][k2].y += N * M * w * nu.y;
+            for (const auto& [k2, M] : {std::pair{a, 1 - xi}, std::pair{b, xi}}) add(row.terms[sb][k2], N * M * w);
             for (const auto& [k2, M] : {std::pair{master[hit][0], 1 - hit_s}, std::pair{master[hit][1], hit_s}})
-              row.terms[mb][k2].x -= N * M * w * nu.x, row.terms[mb][k2].y -= N * M * w * nu.y;
+              add(row.terms[mb][k2], -(N * M * w));
           }
         }
       }
