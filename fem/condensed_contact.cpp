@@ -274,8 +274,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   // Mortar rows (rq.mortar) of pair p's slave nodes on the geometry pos(node, body): each slave
   // edge is cut where the master's vertices project onto it, and every piece is integrated by
   // 2-point Gauss (exact: shape function times a linear gap). A Gauss point's ray along its edge's
-  // outward normal hits the nearest master edge that faces it within rq.mortar_facing_angle; a
-  // point without one adds nothing (a tip face beside a loaded corner). The row is normalised by
+  // outward normal hits the nearest master edge that faces it within rq.mortar_facing_angle, in
+  // front of it or behind it by less than the edge's length; a point without one adds nothing (a
+  // tip face beside a loaded corner). The row is normalised by
   // the node's overlap length, so its multiplier is a force [N] and its gap a mean gap [m].
   const double facing_cos = std::cos(rq.mortar_facing_angle);
   auto cross = [](Vec a, Vec b) { return a.x * b.y - a.y * b.x; };
@@ -324,7 +325,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
             if (-(e.y * n.x - e.x * n.y) / le < facing_cos) continue;
             const Vec r{C.x - P.x, C.y - P.y};
             const double t = cross(r, e) / den, sj = cross(r, n) / den;
-            if (sj < 0 || sj > 1 || std::abs(t) >= best) continue;
+            // A master farther behind the point than its edge is long lies across the slave tooth (a
+            // coast-side round's ray runs back through the tooth to the mating flank), not in contact.
+            if (sj < 0 || sj > 1 || t < -L || std::abs(t) >= best) continue;
             best = std::abs(t), hit = j, hit_s = sj;
           }
           if (!std::isfinite(best)) continue;

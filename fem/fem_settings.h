@@ -35,10 +35,10 @@ enum class GciReference {
 
 struct FemSettings {
   Plane plane = Plane::stress;  // plane stress with thickness b (most TVMS papers), or strain
-  // Surface-to-surface by default: with node-to-surface a sharp tip corner bearing on the other
-  // flank (chen2021, load-extended DTP before P) drifts by -0.17 % per level and no level up to 4
-  // certifies; S2S levels off there (fem/README.md, "Verdict on convergence, model 0.8.0").
-  ContactSolver contact_solver = ContactSolver::ccx;
+  // Condensed by default (session 18): with mortar rows and the 0.05 mm tip edge round its study
+  // certifies the default level at a tenth of ccx's time and under half its memory. ccx's own
+  // penalty contact (surface-to-surface) remains the cross-check (fem/README.md, "Defaults").
+  ContactSolver contact_solver = ContactSolver::condensed;
   // Condensed solver: ccx re-solves both gears under the final contact forces at every n-th
   // position of a run (the first, n + 1-th, ...): a check of the matrix path, 7 s of a 20 s solve
   // at level 3, and the same code for every position (fem/README.md, "Condensed contact").
@@ -52,7 +52,7 @@ struct FemSettings {
   double condensed_corner_angle = 7.0 * 3.14159265358979323846 / 180.0;
   // Condensed solver: node-to-segment rows for the slave nodes, or mortar (segment-to-segment) rows
   // (fem/README.md, "Mortar rows").
-  bool condensed_mortar = false;
+  bool condensed_mortar = true;
   bool contact_auto = false;  // true: formulation from the element order (fem.md §2) ...
   ContactFormulation contact = ContactFormulation::surface_to_surface;  // ... else this one
   ContactExtent contact_extent = ContactExtent::tooth;
@@ -89,7 +89,7 @@ struct FemSettings {
   double first_increment_extended = 0.05;
   // Convergence study (gearval fem --convergence, campaigns): its levels and how a level's GCI is
   // attributed. finest_triplet needs two levels above fem.level to certify fem.level.
-  std::vector<int> convergence_levels = {0, 1, 2, 3, 4};
+  std::vector<int> convergence_levels = {2, 3, 4, 5};
   GciReference gci_reference = GciReference::finest_triplet;
 };
 

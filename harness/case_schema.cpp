@@ -262,11 +262,11 @@ std::vector<CaseKey> build_schema() {
                          c.fem.contact = v == "surface_to_surface" ? ContactFormulation::surface_to_surface
                                                                    : ContactFormulation::node_to_surface;
                        }));
-    s.push_back(choice("fem.contact_solver", "ccx",
-                       "who solves the flank contact: ccx (penalty contact in ccx's Newton loop, fem.contact "
-                       "and fem.load_control apply) or condensed (ccx's stiffness matrix of each gear, exact "
-                       "frictionless node-to-segment contact solved by gearval, re-checked by ccx; 10x faster, "
-                       "half the memory, its own study certifies no level up to 5: fem/README.md)",
+    s.push_back(choice("fem.contact_solver", "condensed",
+                       "who solves the flank contact: condensed (ccx's stiffness matrix of each gear, exact "
+                       "frictionless contact solved by gearval, re-checked by ccx; 10x faster than ccx, half "
+                       "the memory) or ccx (penalty contact in ccx's Newton loop, fem.contact and "
+                       "fem.load_control apply; the cross-check: fem/README.md, \"Defaults\")",
                        {"ccx", "condensed"}, [](Case& c, const std::string& v) {
                          c.fem.contact_solver = v == "ccx" ? fem::ContactSolver::ccx : fem::ContactSolver::condensed;
                        }));
@@ -288,7 +288,7 @@ std::vector<CaseKey> build_schema() {
                      "corners turn ~57 deg, chen2021's undercut pinion lip 9.6 deg, meshed involute vertices "
                      "up to 6.1 deg at level 0; 10 up to session 16 left the lip out)",
                      "rad", deg, 0, 90, [](Case& c, double v) { c.fem.condensed_corner_angle = v; }));
-    s.push_back(choice("fem.condensed_constraints", "node_to_segment",
+    s.push_back(choice("fem.condensed_constraints", "mortar",
                        "with fem.contact_solver = condensed: each slave node's gap is measured at the node "
                        "(node_to_segment) or as its shape-function-weighted mean over its edges (mortar, "
                        "segment-to-segment: a loaded slave corner spreads over the master under its edge)",
@@ -367,7 +367,7 @@ std::vector<CaseKey> build_schema() {
     s.push_back(states);
     CaseKey study;  // the GCI study of campaigns and `gearval fem --convergence`
     study.path = "fem.convergence_levels";
-    study.default_value = std::vector<double>{0, 1, 2, 3, 4};
+    study.default_value = std::vector<double>{2, 3, 4, 5};
     study.doc = "mesh levels of the GCI study (>= 3 distinct integers; finest_triplet certifies fem.level "
                 "only with two levels above it)";
     study.min = 0;
@@ -439,10 +439,11 @@ std::vector<CaseKey> build_schema() {
                      "relative to the contact-point size; 0 = off (load-extended corner contact unresolved)",
                      "", 1, 0, 1, [](Case& c, double v) { c.mesh.corner_size_factor = v; }));
     s.back().min_exclusive = false;
-    s.push_back(real("mesh.tip_edge_radius_mm", 0,
-                     "round on both tip corners of the finely meshed teeth (an edge break); 0 = sharp, the "
-                     "analytical model's tooth (its load-extended tip-corner contact is singular; 0.25 mm "
-                     "measured in fem/README.md, \"Tip edge round\")", "m", 1e-3, 0, 2,
+    s.push_back(real("mesh.tip_edge_radius_mm", 0.05,
+                     "round on both tip corners of the finely meshed teeth (an edge break), meshed at the "
+                     "corner size; 0 = sharp, the analytical model's tooth (its load-extended tip-corner "
+                     "contact is singular, no converged value up to level 5: fem/README.md, \"Tip edge "
+                     "round\")", "m", 1e-3, 0, 2,
                      [](Case& c, double v) { c.mesh.tip_edge_radius = v; }));
     s.back().min_exclusive = false;
     s.push_back(choice("mesh.geometry", "generated",

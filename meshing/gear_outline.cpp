@@ -325,6 +325,7 @@ GearOutline build_outline(const OutlineSpec& spec) {
     c.role = CurveRole::tip;
     c.tooth = label;
     c.fine = fine;
+    c.edge_round = true;
     // Drive side: from the tip point to the flank point (about the centre, counter-clockwise);
     // coast side: the mirror image, from flank point to tip point.
     const double a0 = coast ? r.angle_flank : r.angle_tip, a1 = coast ? r.angle_tip : r.angle_flank;

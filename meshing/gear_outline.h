@@ -27,6 +27,7 @@ struct OutlineCurve {
   std::vector<double> params;  // curve parameter per point (roll for flanks, polar angle for arcs)
   std::function<Point2(double)> exact;  // param -> global point on the true curve
   std::string surface;      // contact surface name ("" if none)
+  bool edge_round = false;  // arc of a tip edge round (meshed at SizeField::h_round)
 };
 
 struct GearOutline {

@@ -201,6 +201,47 @@ double surface_gap(const Mesh& m, int j) {
   return gap == std::numeric_limits<double>::max() ? std::numeric_limits<double>::quiet_NaN() : gap;
 }
 
+// Blossom recombination wraps a quad round a finely divided convex curve (a tip edge round): two
+// of its edges on the outline meet at nearly 180 deg, and that corner's Jacobian nearly vanishes.
+// Such a quad becomes two triangles along the diagonal from that corner (a new mid-edge node on
+// the diagonal for quadratic elements); its outer edges, and so its neighbours, are unchanged.
+constexpr double flat_corner_sine = 0.342;  // sin 160 deg
+void split_flat_quads(std::vector<Node>& nodes, std::vector<Element>& elements) {
+  const std::size_t n_before = elements.size();
+  for (std::size_t ei = 0; ei < n_before; ++ei) {
+    Element& e = elements[ei];
+    if (corners(e.type) != 4) continue;
+    for (int k = 0; k < 4; ++k) {
+      const Node& a = nodes[e.nodes[(k + 3) % 4] - 1];
+      const Node& b = nodes[e.nodes[k] - 1];
+      const Node& c = nodes[e.nodes[(k + 1) % 4] - 1];
+      const double ux = c.x - b.x, uy = c.y - b.y, vx = a.x - b.x, vy = a.y - b.y;
+      const double sine = (ux * vy - uy * vx) / (std::hypot(ux, uy) * std::hypot(vx, vy));
+      if (ux * vx + uy * vy >= 0 || sine >= flat_corner_sine) continue;  // not an obtuse, flat corner
+      const bool q8 = quadratic(e.type);
+      const std::array<int, 8> n = e.nodes;
+      auto at = [&](int i) { return n[(k + i) % 4]; };
+      auto mid = [&](int i) { return n[4 + (k + i) % 4]; };
+      Element t1, t2;
+      t1.body = t2.body = e.body;
+      t1.type = t2.type = q8 ? ElementType::tri6 : ElementType::tri3;
+      t1.nodes = {at(0), at(1), at(2)};
+      t2.nodes = {at(2), at(3), at(0)};
+      if (q8) {
+        const Node& d = nodes[at(2) - 1];
+        const Node diagonal_mid{0.5 * (b.x + d.x), 0.5 * (b.y + d.y)};
+        nodes.push_back(diagonal_mid);
+        const int m = static_cast<int>(nodes.size());
+        t1.nodes[3] = mid(0), t1.nodes[4] = mid(1), t1.nodes[5] = m;
+        t2.nodes[3] = mid(2), t2.nodes[4] = mid(3), t2.nodes[5] = m;
+      }
+      e = t1;  // `e` and the Node references are not used past this point
+      elements.push_back(t2);
+      break;
+    }
+  }
+}
+
 struct GearMesh {
   std::vector<Node> nodes;
   std::vector<Element> elements;
@@ -248,6 +289,7 @@ GearMesh assemble(const RawMesh& raw, const GearOutline& o, int body, const std:
   tmp.nodes = g.nodes;
   for (auto& e : g.elements)
     if (signed_area(tmp, e) < 0) reverse(e);
+  split_flat_quads(g.nodes, g.elements);
   // Element edges keyed by their corner nodes.
   std::map<std::pair<int, int>, Face> edges;
   for (std::size_t ei = 0; ei < g.elements.size(); ++ei) {
@@ -633,6 +675,10 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
   sf.fine_dist_max = fine_dist_max * params.module;
   sf.h_corner = sf.h_contact * st.corner_size_factor;
   sf.corner_dist = corner_dist * params.module;
+  // Every round gets the corner size, also on the teeth without contact (they must not differ
+  // from the loaded ones in anything but load); without corner refinement, the contact size.
+  sf.h_round = st.tip_edge_radius > 0 ? (sf.h_corner > 0 ? sf.h_corner : sf.h_contact) : 0;
+  sf.round_dist = sf.corner_dist;
   const MesherResult mr = mesh_outlines({&op, &ow}, sf, st.element, context, request.timeout_seconds);
   model.mesh_seconds = mr.seconds;
   for (const auto& w : mr.warnings) model.warnings.push_back(w);

@@ -83,9 +83,11 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
   const std::vector<int> curve_tags = build_geometry(o, refine_tags);
   gmsh::model::geo::synchronize();
 
-  std::vector<double> fine_curves;
-  for (std::size_t i = 0; i < o.curves.size(); ++i)
+  std::vector<double> fine_curves, round_curves;
+  for (std::size_t i = 0; i < o.curves.size(); ++i) {
     if (o.curves[i].fine) fine_curves.push_back(curve_tags[i]);
+    if (o.curves[i].edge_round) round_curves.push_back(curve_tags[i]);
+  }
   std::vector<double> fields;
   if (!fine_curves.empty()) {
     const int d = gmsh::model::mesh::field::add("Distance");
@@ -109,6 +111,19 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
     gmsh::model::mesh::field::setNumber(t, "SizeMax", s.h_far);
     gmsh::model::mesh::field::setNumber(t, "DistMin", s.contact_dist_min);
     gmsh::model::mesh::field::setNumber(t, "DistMax", s.contact_dist_max);
+    fields.push_back(t);
+  }
+  if (s.h_round > 0 && !round_curves.empty()) {
+    const int d = gmsh::model::mesh::field::add("Distance");
+    gmsh::model::mesh::field::setNumbers(d, "CurvesList", round_curves);
+    gmsh::model::mesh::field::setNumber(d, "NumPointsPerCurve", 20);
+    const int t = gmsh::model::mesh::field::add("Threshold");
+    gmsh::model::mesh::field::setNumber(t, "InField", d);
+    gmsh::model::mesh::field::setNumber(t, "SizeMin", s.h_round);
+    gmsh::model::mesh::field::setNumber(t, "SizeMax", s.h_fine);
+    gmsh::model::mesh::field::setNumber(t, "DistMin", 0.0);
+    gmsh::model::mesh::field::setNumber(t, "DistMax", s.round_dist);
+    gmsh::model::mesh::field::setNumber(t, "StopAtDistMax", 1);  // h_fine beyond: only near the round
     fields.push_back(t);
   }
   if (s.h_corner > 0 && !corners.empty()) {

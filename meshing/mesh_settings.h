@@ -34,10 +34,10 @@ struct MeshSettings {
   double contact_size_factor = 0.35;  // fem/README.md, "Contact refinement"
   // Round on both tip corners of the finely meshed teeth [m] (an edge break). 0 = sharp corners,
   // the tooth the analytical model integrates. A sharp corner bearing on a flank (load-extended
-  // contact past the kinematic path) is a singular contact; a 0.25 mm round was measured as the
-  // default and rejected: it moved k beside the zone switches by 2-12 % and lost chen2021's level-2
-  // certification (fem/README.md, "Tip edge round").
-  double tip_edge_radius = 0;
+  // contact past the kinematic path) is a singular contact with no grid-converged value up to
+  // level 5; 0.05 mm removes it and moves k by -0.1...+0.04 % inside the zones (0.25 mm moved k
+  // beside the switches by 2-12 %: fem/README.md, "Tip edge round").
+  double tip_edge_radius = 0.05e-3;
   // Refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic contact
   // lies off the involutes (the undercut c* = 0.5 pinion at the STP->DTP switch), where the
   // contact-point refinement has no vertex to sit on: without it that switch did not converge up

@@ -60,47 +60,49 @@ void check_against_gold(const gearval::CsvData& now, const gearval::CsvData& gol
 
 }  // namespace
 
-TEST_CASE("FE regression against gold values: ccx penalty contact, the default (chen2021_c025, level 0)",
-          "[fem][regression][requires_ccx]") {
-  // Requirement: later runs of the default FE chain reproduce its reviewed reference within tolerance.
-  const auto gold = read_gold("chen2021_c025_L0.csv");
-  const fs::path out = solve("regression_ccx", " --contact-solver ccx");
-  check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
-}
-
-TEST_CASE("FE regression against gold values: condensed contact (chen2021_c025, level 0)",
+TEST_CASE("FE regression against gold values: condensed contact, the default (chen2021_c025, level 0)",
           "[fem][regression][requires_ccx][condensed]") {
-  // Requirement: the condensed contact solver reproduces its reviewed reference within tolerance, and it
-  // agrees with the independent formulation, ccx's own surface-to-surface penalty contact on the
-  // same meshes, within 1 % (measured -0.37 ... +0.46 %; their difference shrinks with refinement,
-  // fem/README.md "Condensed contact"), with the same FE zones; the condensed solve's own checks
-  // pass, including ccx's re-solve at the first position.
+  // Requirement: later runs of the default FE chain (condensed contact, mortar rows, finite sliding,
+  // 0.05 mm tip edge rounds) reproduce its reviewed reference within tolerance; the condensed
+  // solve's own checks pass, including ccx's re-solve at the first position.
   const auto gold = read_gold("chen2021_c025_L0_condensed.csv");
-  const auto ccx = read_gold("chen2021_c025_L0.csv");
-  const fs::path out = solve("regression_condensed", " --contact-solver condensed");
-  const auto now = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
-  check_against_gold(now, gold);
-  REQUIRE(now.rows.size() == ccx.rows.size());
-  for (std::size_t i = 0; i < ccx.rows.size(); ++i) {
-    INFO("against ccx: row " << i << " theta " << ccx.rows[i][ccx.column("theta_rad")]);
-    CHECK(now.number(i, "k_N_per_m") == gearval::test::near(ccx.number(i, "k_N_per_m"), 1e-2));
-    CHECK(now.rows[i][now.column("zone_fe")] == ccx.rows[i][ccx.column("zone_fe")]);
-  }
+  const fs::path out = solve("regression_condensed", "");
+  check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
   const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
+  CHECK(first.find("slave rows: mortar") != std::string::npos);
   CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);
 }
 
-TEST_CASE("Condensed contact with mortar rows agrees with ccx's contact (chen2021_c025, level 0)",
+TEST_CASE("FE regression against gold values: ccx penalty contact, and the condensed default agrees with it "
+          "(chen2021_c025, level 0)",
+          "[fem][regression][requires_ccx]") {
+  // Requirement: ccx's own surface-to-surface penalty contact (the independent formulation, the
+  // cross-check) reproduces its reviewed reference on the default meshes; and the default condensed
+  // gold agrees with it within 1 %, with the same FE zones (their difference shrinks with
+  // refinement: fem/README.md "Condensed contact").
+  const auto gold = read_gold("chen2021_c025_L0.csv");
+  const fs::path out = solve("regression_ccx", " --contact-solver ccx");
+  check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
+  const auto condensed = read_gold("chen2021_c025_L0_condensed.csv");
+  REQUIRE(condensed.rows.size() == gold.rows.size());
+  for (std::size_t i = 0; i < gold.rows.size(); ++i) {
+    INFO("condensed gold against ccx: row " << i << " theta " << gold.rows[i][gold.column("theta_rad")]);
+    CHECK(condensed.number(i, "k_N_per_m") == gearval::test::near(gold.number(i, "k_N_per_m"), 1e-2));
+    CHECK(condensed.rows[i][condensed.column("zone_fe")] == gold.rows[i][gold.column("zone_fe")]);
+  }
+}
+
+TEST_CASE("Condensed contact with node-to-segment rows agrees with ccx's contact (chen2021_c025, level 0)",
           "[fem][requires_ccx][condensed]") {
-  // Requirement: fem.condensed_constraints = "mortar" reaches the solver, and its k agrees with the
-  // independent formulation, ccx's surface-to-surface penalty contact on the same meshes (the ccx
-  // gold), within the 1 % the node-to-segment rows are held to, with the same FE zones and all
-  // checks passing.
+  // Requirement: fem.condensed_constraints = "node_to_segment" (the rows up to session 17) reaches
+  // the solver, and its k agrees with the independent formulation, ccx's surface-to-surface penalty
+  // contact on the same meshes (the ccx gold), within the 1 % the default rows are held to, with
+  // the same FE zones and all checks passing.
   const auto ccx = read_gold("chen2021_c025_L0.csv");
-  const fs::path case_file = fs::temp_directory_path() / ("gearval_fem_mortar_" + std::to_string(::getpid()) + ".toml");
+  const fs::path case_file = fs::temp_directory_path() / ("gearval_fem_nts_" + std::to_string(::getpid()) + ".toml");
   gearval::write_file_atomic(case_file, gearval::read_file(fs::path(GEARVAL_SOURCE_DIR) / "cases/chen2021_c025.toml") +
-                                            "\n[fem]\ncondensed_constraints = \"mortar\"\n");
-  const fs::path out = solve("mortar", " --contact-solver condensed", case_file.string());
+                                            "\n[fem]\ncondensed_constraints = \"node_to_segment\"\n");
+  const fs::path out = solve("nts", "", case_file.string());
   const auto now = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
   REQUIRE(now.rows.size() == ccx.rows.size());
   for (std::size_t i = 0; i < ccx.rows.size(); ++i) {
@@ -111,15 +113,16 @@ TEST_CASE("Condensed contact with mortar rows agrees with ccx's contact (chen202
     CHECK(now.rows[i][now.column("checks")] == "ok");
   }
   const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
-  CHECK(first.find("slave rows: mortar") != std::string::npos);
-  CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);
+  CHECK(first.find("slave rows: node-to-segment") != std::string::npos);
 }
 
 TEST_CASE("fem.condensed_corner_angle_deg decides whether chen2021's undercut lip is a constrained corner",
           "[fem][requires_ccx][condensed]") {
   // Requirement: the option reaches the solver, and at 7 deg (the default) the pinion's lip, which
   // turns 9.6-9.8 deg at every level, is constrained against the wheel flank; at 10 deg (the value
-  // up to session 16) it is not, and under finite sliding it then crosses the wheel flank.
+  // up to session 16) it is not, and under finite sliding it then crosses the wheel flank. On the
+  // sharp tooth with node-to-segment rows, where this was found: a round's vertices turn 7-14 deg
+  // each at level 0 and would be counted too, and mortar rows keep the lip off the flank anyway.
   const fs::path root = fs::temp_directory_path() / ("gearval_fem_corner_" + std::to_string(::getpid()));
   fs::remove_all(root);
   fs::create_directories(root);
@@ -132,7 +135,9 @@ TEST_CASE("fem.condensed_corner_angle_deg decides whether chen2021's undercut li
     const fs::path case_file = root / fmt::format("a{}.toml", angle_deg);
     gearval::write_file_atomic(case_file, gearval::read_file(fs::path(GEARVAL_SOURCE_DIR) / "cases/chen2021.toml") +
                                               fmt::format("\n[fem]\ncontact_solver = \"condensed\"\n"
-                                                          "condensed_corner_angle_deg = {}\n",
+                                                          "condensed_constraints = \"node_to_segment\"\n"
+                                                          "condensed_corner_angle_deg = {}\n"
+                                                          "[mesh]\ntip_edge_radius_mm = 0\n",
                                                           angle_deg));
     const std::string cmd = std::string(GEARVAL_BINARY) + " fem " + case_file.string() +
                             " --theta 0.0078539816339744835 --level 0 -j 1 --out " + dir.string() + " > " +

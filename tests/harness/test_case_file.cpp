@@ -78,17 +78,20 @@ TEST_CASE("Wrong types, ranges and choices are errors naming the key", "[case]")
 }
 
 TEST_CASE("The contact solver's options: defaults, overrides and range", "[case][fem]") {
-  // Defaults (cases/README.md): ccx's contact; for the condensed solver (session 16) finite sliding
-  // and corners above 7 deg.
+  // Defaults (cases/README.md, session 18): the condensed solver with mortar rows, finite sliding
+  // and corners above 7 deg, on teeth with a 0.05 mm tip edge round.
   const Case d = parse_case("", "empty.toml");
-  CHECK(d.fem.contact_solver == gearval::fem::ContactSolver::ccx);
+  CHECK(d.fem.contact_solver == gearval::fem::ContactSolver::condensed);
   CHECK(d.fem.condensed_finite_sliding);
   CHECK(d.fem.condensed_corner_angle == Approx(7.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
-  CHECK_FALSE(d.fem.condensed_mortar);
-  const Case c = parse_case("[fem]\ncontact_solver = \"condensed\"\ncondensed_sliding = \"small\"\n"
-                            "condensed_corner_angle_deg = 10\ncondensed_constraints = \"mortar\"\n", "c.toml");
-  CHECK(c.fem.condensed_mortar);
-  CHECK(c.fem.contact_solver == gearval::fem::ContactSolver::condensed);
+  CHECK(d.fem.condensed_mortar);
+  CHECK(d.mesh.tip_edge_radius == Approx(0.05e-3).epsilon(1e-12));
+  const Case c = parse_case("[fem]\ncontact_solver = \"ccx\"\ncondensed_sliding = \"small\"\n"
+                            "condensed_corner_angle_deg = 10\ncondensed_constraints = \"node_to_segment\"\n"
+                            "[mesh]\ntip_edge_radius_mm = 0\n", "c.toml");
+  CHECK_FALSE(c.fem.condensed_mortar);
+  CHECK(c.fem.contact_solver == gearval::fem::ContactSolver::ccx);
+  CHECK(c.mesh.tip_edge_radius == 0);
   CHECK_FALSE(c.fem.condensed_finite_sliding);
   CHECK(c.fem.condensed_corner_angle == Approx(10.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
   CHECK_THROWS_AS(parse_case("[fem]\ncondensed_corner_angle_deg = 95\n", "bad.toml"), gearval::InputError);
@@ -98,7 +101,7 @@ TEST_CASE("The contact solver's options: defaults, overrides and range", "[case]
 
 TEST_CASE("The GCI study's levels and reference are checked and applied", "[case][fem]") {
   const Case d = parse_case("", "empty.toml");
-  CHECK(d.fem.convergence_levels == std::vector<int>{0, 1, 2, 3, 4});
+  CHECK(d.fem.convergence_levels == std::vector<int>{2, 3, 4, 5});
   CHECK(d.fem.gci_reference == gearval::fem::GciReference::finest_triplet);
   const Case c = parse_case("[fem]\nconvergence_levels = [3, 1, 2, 2]\ngci_reference = \"own_triplet\"\n", "c.toml");
   CHECK(c.fem.convergence_levels == std::vector<int>{1, 2, 3});  // sorted, duplicates dropped

@@ -94,8 +94,18 @@ double inv(double x) { return std::tan(x) - x; }
 }  // namespace
 
 TEST_CASE("all element Jacobians are positive and elements counter-clockwise", "[mesh]") {
-  for (ElementType t : {ElementType::quad4, ElementType::quad8, ElementType::tri3, ElementType::tri6}) {
-    const GearPairModel model = build_gear_pair_mesh(table1(), request(0.05, t), "test");
+  // Default settings: 0.05 mm tip edge rounds on every fine tooth. Level 1 too: there Blossom
+  // wrapped quads round the rounds (two outline edges at 170 deg, scaled Jacobian 0.17) until
+  // such quads were split (session 18).
+  struct Variant {
+    ElementType type;
+    int level;
+  };
+  for (const auto [t, level] : {Variant{ElementType::quad4, 0}, Variant{ElementType::quad8, 0},
+                                Variant{ElementType::tri3, 0}, Variant{ElementType::tri6, 0},
+                                Variant{ElementType::quad4, 1}, Variant{ElementType::quad8, 1}}) {
+    INFO("element type " << static_cast<int>(t) << ", level " << level);
+    const GearPairModel model = build_gear_pair_mesh(table1(), request(0.05, t, level), "test");
     const Mesh& m = model.mesh;
     REQUIRE(m.elements.size() > 1000);
     std::set<int> used;
@@ -522,6 +532,41 @@ TEST_CASE("tip_edge_radius rounds the meshed tip corners and moves the involute 
   CHECK(flank_top(0) == gearval::test::near(Ra, 1e-9));
 }
 
+TEST_CASE("every tip edge round is meshed at the corner size, also on teeth without contact", "[mesh]") {
+  // Level 0, default 0.05 mm round: corner size 0.125 * 0.35 * 0.4 mm = 17.5 um. The pinion's
+  // outline edges lying on a round (radius between R_a - 0.02 mm and R_a: the round turns ~57 deg,
+  // 0.05 mm (1 - cos 57 deg) = 0.023 mm deep) are grouped by tooth.
+  const GearPairModel model = build_gear_pair_mesh(table1(), request(0.05), "test");
+  const Mesh& m = model.mesh;
+  const Point2 c = model.pinion_centre;
+  const double Ra = analytic::GearPair(table1()).pinion().tip_radius;
+  std::map<std::pair<int, int>, int> uses;  // outline edges belong to one element
+  for (const Element& e : m.elements) {
+    if (e.body != 0) continue;
+    const int nc = face_count(e.type);
+    for (int k = 0; k < nc; ++k) {
+      const int a = e.nodes[k], b = e.nodes[(k + 1) % nc];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  std::map<int, double> longest;  // tooth (nearest pitch angle index) -> longest round edge
+  for (const auto& [edge, n] : uses) {
+    if (n != 1) continue;
+    const Node& a = m.nodes[edge.first - 1];
+    const Node& b = m.nodes[edge.second - 1];
+    const double ra = std::hypot(a.x - c[0], a.y - c[1]), rb = std::hypot(b.x - c[0], b.y - c[1]);
+    auto on_round = [Ra](double r) { return r > Ra - 0.02e-3 && r < Ra - 0.5e-6; };
+    if (!on_round(ra) || !on_round(rb)) continue;
+    const int tooth = static_cast<int>(std::lround(std::atan2(a.y - c[1], a.x - c[0]) / (2 * 3.14159265358979 / 16)));
+    longest[tooth] = std::max(longest[tooth], std::hypot(b.x - a.x, b.y - a.y));
+  }
+  CHECK(longest.size() >= 5);  // the finely modelled teeth, not only the two or three in contact
+  for (const auto& [tooth, h] : longest) {
+    INFO("tooth at pitch index " << tooth << ": longest round edge " << h * 1e6 << " um");
+    CHECK(h <= 1.5 * 17.5e-6);
+  }
+}
+
 namespace {
 // Length of pair 0's pinion drive-flank edge nearest the pinion centre (at the involute start),
 // checking that pair 0's kinematic contact lies off the involutes (Table 1, theta = 0).
@@ -570,6 +615,7 @@ TEST_CASE("off_flank_corner_refinement gives the undercut lip the tip-corner siz
   auto edge = [](bool lip) {
     MeshRequest r = request(0.0);
     r.settings.off_flank_corner_refinement = lip;
+    r.settings.tip_edge_radius = 0;  // the sharp corner: one corner point, at the involute's end
     return edge_at_involute_start(r);
   };
   const double h_off = edge(false), h_on = edge(true);
@@ -615,6 +661,7 @@ TEST_CASE("corner_size_factor refines both gears where a tip corner bears past t
   auto at_corner = [theta](double factor) {
     MeshRequest r = request(theta);
     r.settings.corner_size_factor = factor;
+    r.settings.tip_edge_radius = 0;  // sharp: a round is meshed at the corner size in any case
     const GearPairModel model = build_gear_pair_mesh(table1(), r, "test");
     const Mesh& m = model.mesh;
     // Pinion corner: the flank-surface node farthest from the pinion centre; h there is the

@@ -3,8 +3,8 @@
 #
 #   tests/fem/gold/regenerate.sh condensed|ccx [--approve]   (GEARVAL=path/to/gearval, default build/harness/gearval)
 #
-# ccx (penalty contact in ccx, the default fem.contact_solver) -> chen2021_c025_L0.csv; condensed ->
-# chen2021_c025_L0_condensed.csv.
+# condensed (the default fem.contact_solver, with its defaults) -> chen2021_c025_L0_condensed.csv;
+# ccx (penalty contact in ccx, the cross-check, on the same default meshes) -> chen2021_c025_L0.csv.
 # Without --approve: solves the regression positions into tests/fem/gold/candidate/ (not committed)
 # and prints old vs new k per position. Review that table (and candidate/tvms_fem.csv: checks must
 # be "ok"), then rerun with --approve to copy the candidate over the gold file and commit it with a
