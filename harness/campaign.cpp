@@ -239,7 +239,19 @@ std::vector<JobOutcome> run_local(const JobCache& cache, const std::vector<Job>&
         in_use += jobs[i].memory_mb;
       }
       auto known = known_outcome(cache, jobs[i], o.retry_failed);
-      outcomes[i] = known ? *known : cache.execute(jobs[i], self);
+      if (known) {
+        outcomes[i] = *known;
+      } else {
+        // The cache's own writes (a full disk) fail the job, not the campaign: an exception
+        // escaping a worker thread would abort every other job with it (session 18, 60 GB of
+        // old work directories).
+        try {
+          outcomes[i] = cache.execute(jobs[i], self);
+        } catch (const std::exception& e) {
+          outcomes[i].status = JobStatus::failed;
+          outcomes[i].reason = fmt::format("could not store the job's files in the cache: {}", e.what());
+        }
+      }
       progress.finished(jobs[i], outcomes[i]);
       {
         std::lock_guard<std::mutex> lock(mutex);
