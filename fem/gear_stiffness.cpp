@@ -789,7 +789,7 @@ double first_increment(const Case& c, const analytic::GearPair& pair, double the
 
 double expected_peak_memory_mb(int level, ContactSolver solver) {
   static const std::vector<double> ccx = {449, 704, 1183, 2145, 4088};
-  static const std::vector<double> condensed = {292, 292, 425, 902, 1700, 3387};
+  static const std::vector<double> condensed = {292, 292, 546, 1049, 1940, 4090};
   const std::vector<double>& measured = solver == ContactSolver::ccx ? ccx : condensed;
   const int finest = static_cast<int>(measured.size()) - 1;
   if (level <= finest) return measured[static_cast<std::size_t>(std::max(level, 0))];

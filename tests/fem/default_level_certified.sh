@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The default FE level is a measured choice, checked against the shipped convergence studies
-# (reports/results/<case>/convergence_solutions.csv: eight sentinels, surface-to-surface contact,
-# the default since model 0.8.0). The verdicts are recorded: this test fails (to be updated) the
+# (eight sentinels each; the defaults' studies in reports/results/<case>/, the earlier ones beside
+# them). The verdicts are recorded: this test fails (to be updated) the
 # day a study or the GCI analysis moves.
 #   chen2021 (model 0.9.0: penalty factor 100, k from the bracketing pass; study/ says how it was
 #   made: levels 0-3 in one run, level 4 solved apart and appended, 40 of 40) certifies level 3
@@ -33,14 +33,36 @@ expect() {  # expect FILE TEXT
   grep -qF "$2" "$1" || { echo "missing in $1: $2"; cat "$1"; exit 1; }
 }
 
+ccx_penalty_case() {  # ccx_penalty_case CASE NAME: the case with ccx's penalty contact on the sharp tooth (the studies up to session 17)
+  local f=$work/$2.toml
+  { cat "$src/cases/$1.toml"; printf '\n[fem]\ncontact_solver = "ccx"\nconvergence_levels = [0, 1, 2, 3, 4]\n'
+    printf '[mesh]\ntip_edge_radius_mm = 0\n'; } > "$f"
+  echo "$f"
+}
+ccx_case=$(ccx_penalty_case chen2021 chen2021_ccx) ccx_c025=$(ccx_penalty_case chen2021_c025 c025_ccx)
+
 n2s() {  # n2s CASE NAME [LINES...]: the case with node-to-surface contact (the history studies)
   local f=$work/$2.toml
   { cat "$src/cases/$1.toml"; printf '\n[fem]\ncontact = "node_to_surface"\npenalty_factor = 10\n'; shift 2; printf '%s\n' "$@"; } > "$f"
   echo "$f"
 }
 
+# The defaults since session 18 (condensed contact, mortar rows, 0.05 mm tip edge round, levels 2-5;
+# reports/results/<case>/convergence_solutions.csv): chen2021 certifies level 3 (0.960 %, at theta = 0
+# where the order sits at its floor of 0.5 and the L4 -> L5 change is the larger; level 2: 1.368 %).
 study=$src/reports/results/chen2021/convergence_solutions.csv
-analyse "$src/cases/chen2021.toml" "$study" chen2021
+analyse "$src/cases/chen2021.toml" "$study" default
+expect "$work/default.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 3)"
+expect "$work/default.log" "level 2: largest GCI over 8 of 8 sentinels = 1.368 %"
+expect "$work/default.log" "level 3: largest GCI over 8 of 8 sentinels = 0.960 %"
+expect "$work/default.log" "switch_stp_to_dtp L5/4/3: k = 2.31175e+08 / 2.31447e+08 / 2.31501e+08 N/m, p = 0.50"
+expect "$work/default.log" "extended_dtp_before_switch L5/4/3: k = 2.16643e+08 / 2.16734e+08 / 2.17107e+08 N/m, p = 4.13"
+if grep -q "warning\|note" "$work/default.err"; then cat "$work/default.err"; exit 1; fi
+echo "chen2021, the defaults: level 3 certified (0.960 %; level 2 1.368 %)"
+
+# The ccx penalty-contact study on the sharp tooth (the default up to session 17, now in ccx_penalty/).
+study=$src/reports/results/chen2021/ccx_penalty/convergence_solutions.csv
+analyse "$ccx_case" "$study" chen2021
 expect "$work/chen2021.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 3)"
 expect "$work/chen2021.log" "level 1: largest GCI over 8 of 8 sentinels = 1.539 %"
 expect "$work/chen2021.log" "level 2: largest GCI over 8 of 8 sentinels = 1.054 %"
@@ -61,7 +83,7 @@ expect "$work/chen2021_f10.err" "note: fem.level = 3 is certified, and so is the
 echo "chen2021, penalty factor 10 (model 0.8.0): level 1 certified (0.855 %)"
 
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
-analyse "$src/cases/chen2021_c025.toml" "$study" c025
+analyse "$ccx_c025" "$study" c025
 expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 3)"
 expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.950 %"
 expect "$work/c025.log" "level 2: largest GCI over 8 of 8 sentinels = 0.555 %"
@@ -136,8 +158,8 @@ expect "$work/cond_small10_04.log" "No level reached GCI <= 1 % at every sentine
 expect "$work/cond_small10_04.log" "level 3: largest GCI over 8 of 8 sentinels = 1.549 %"
 echo "chen2021, condensed (small sliding, 10 deg): levels 2-5 certify level 3 (0.992 %), levels 0-4 none (1.549 %)"
 
-# Session 17: condensed with mortar rows and a 0.05 mm tip edge round (not the defaults; the round's
-# mesh quality is below the mesh test's limit): levels 2-5 certify level 3 (0.959 %, at theta = 0 where
+# Session 17: condensed with mortar rows and a 0.05 mm tip edge round (only the contact teeth's rounds
+# at the corner size, before session 18's mesher change): levels 2-5 certify level 3 (0.959 %, at theta = 0 where
 # the 5/4/3 order sits at its floor), the tip-corner sentinel before P no longer limits (p = 0.5 too, 0.72 %).
 mr=$work/mortar_round.toml
 { cat "$src/cases/chen2021.toml"
@@ -165,7 +187,8 @@ echo "chen2021_c025, condensed + mortar + 0.05 mm tip round: level 2 certified (
 # A level below the certified one is flagged with the level to use; a finer one gets a note.
 study=$src/reports/results/chen2021_c025/convergence_solutions.csv
 for lv in 0 3; do
-  { cat "$src/cases/chen2021_c025.toml"; printf '\n[fem]\nlevel = %s\n' "$lv"; } > "$work/L$lv.toml"
+  { cat "$src/cases/chen2021_c025.toml"; printf '\n[fem]\ncontact_solver = "ccx"\nconvergence_levels = [0, 1, 2, 3, 4]\nlevel = %s\n' "$lv"
+    printf '[mesh]\ntip_edge_radius_mm = 0\n'; } > "$work/L$lv.toml"
   analyse "$work/L$lv.toml" "$study" "L$lv"
 done
 expect "$work/L0.err" "warning: fem.level = 0 is not certified by this study (GCI > 1 % at a sentinel): set fem.level = 1"

@@ -270,9 +270,9 @@ TEST_CASE("a campaign budgets each FE job the peak memory its level took in the 
     CHECK(gearval::fem::expected_peak_memory_mb(finest + 1, solver) ==
           Approx(1.9 * gearval::fem::expected_peak_memory_mb(finest, solver)));
   };
-  check(peaks({"convergence_timing.csv"}), ContactSolver::ccx, 5);
+  check(peaks({"ccx_penalty/convergence_timing.csv"}), ContactSolver::ccx, 5);
   check(peaks({"condensed_study/levels0-4/convergence_timing.csv", "condensed_study/levels2-5/convergence_timing.csv",
                "condensed_study/period_L3/tvms_fem_timing.csv", "condensed_study/finite7_levels2-5/convergence_timing.csv",
-               "condensed_study/finite7_campaign/tvms_fem_timing.csv"}),
+               "condensed_study/finite7_campaign/tvms_fem_timing.csv", "convergence_timing.csv"}),
         ContactSolver::condensed, 6);
 }
