@@ -59,6 +59,16 @@ expect "$work/default.log" "switch_stp_to_dtp L5/4/3: k = 2.31175e+08 / 2.31447e
 expect "$work/default.log" "extended_dtp_before_switch L5/4/3: k = 2.16643e+08 / 2.16734e+08 / 2.17107e+08 N/m, p = 4.13"
 if grep -q "warning\|note" "$work/default.err"; then cat "$work/default.err"; exit 1; fi
 echo "chen2021, the defaults: level 3 certified (0.960 %; level 2 1.368 %)"
+# chen2021_c025 with the defaults: level 3 certified (0.655 %, the load-extended sentinel before P);
+# level 2 1.032 % (session 17's mesh, only the contact teeth's rounds refined: 0.764 %).
+study=$src/reports/results/chen2021_c025/convergence_solutions.csv
+analyse "$src/cases/chen2021_c025.toml" "$study" default_c025
+expect "$work/default_c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 3 (fem.level = 3)"
+expect "$work/default_c025.log" "level 2: largest GCI over 8 of 8 sentinels = 1.032 %"
+expect "$work/default_c025.log" "level 3: largest GCI over 8 of 8 sentinels = 0.655 %"
+expect "$work/default_c025.log" "extended_dtp_before_switch L5/4/3: k = 2.46838e+08 / 2.47037e+08 / 2.47280e+08 N/m, p = 0.61"
+if grep -q "warning\|note" "$work/default_c025.err"; then cat "$work/default_c025.err"; exit 1; fi
+echo "chen2021_c025, the defaults: level 3 certified (0.655 %; level 2 1.032 %)"
 
 # The ccx penalty-contact study on the sharp tooth (the default up to session 17, now in ccx_penalty/).
 study=$src/reports/results/chen2021/ccx_penalty/convergence_solutions.csv
@@ -82,7 +92,7 @@ expect "$work/chen2021_f10.log" "extended_dtp_before_switch L4/3/2: k = 2.18803e
 expect "$work/chen2021_f10.err" "note: fem.level = 3 is certified, and so is the coarser level 1"
 echo "chen2021, penalty factor 10 (model 0.8.0): level 1 certified (0.855 %)"
 
-study=$src/reports/results/chen2021_c025/convergence_solutions.csv
+study=$src/reports/results/chen2021_c025/ccx_penalty/convergence_solutions.csv
 analyse "$ccx_c025" "$study" c025
 expect "$work/c025.log" "Coarsest level with GCI <= 1 % at every sentinel: 1 (fem.level = 3)"
 expect "$work/c025.log" "level 1: largest GCI over 8 of 8 sentinels = 0.950 %"
@@ -185,7 +195,7 @@ expect "$work/cond_mortar_round_c025.log" "level 3: largest GCI over 8 of 8 sent
 echo "chen2021_c025, condensed + mortar + 0.05 mm tip round: level 2 certified (0.764 %), level 3 0.481 %"
 
 # A level below the certified one is flagged with the level to use; a finer one gets a note.
-study=$src/reports/results/chen2021_c025/convergence_solutions.csv
+study=$src/reports/results/chen2021_c025/ccx_penalty/convergence_solutions.csv
 for lv in 0 3; do
   { cat "$src/cases/chen2021_c025.toml"; printf '\n[fem]\ncontact_solver = "ccx"\nconvergence_levels = [0, 1, 2, 3, 4]\nlevel = %s\n' "$lv"
     printf '[mesh]\ntip_edge_radius_mm = 0\n'; } > "$work/L$lv.toml"
