@@ -678,7 +678,6 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
   // Every round gets the corner size, also on the teeth without contact (they must not differ
   // from the loaded ones in anything but load); without corner refinement, the contact size.
   sf.h_round = st.tip_edge_radius > 0 ? (sf.h_corner > 0 ? sf.h_corner : sf.h_contact) : 0;
-  sf.round_dist = sf.corner_dist;
   const MesherResult mr = mesh_outlines({&op, &ow}, sf, st.element, context, request.timeout_seconds);
   model.mesh_seconds = mr.seconds;
   for (const auto& w : mr.warnings) model.warnings.push_back(w);

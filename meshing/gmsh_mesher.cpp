@@ -88,44 +88,36 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
     if (o.curves[i].fine) fine_curves.push_back(curve_tags[i]);
     if (o.curves[i].edge_round) round_curves.push_back(curve_tags[i]);
   }
+  namespace field = gmsh::model::mesh::field;
+  // Size min_size up to dist_min from the Distance field d, growing linearly to max_size at
+  // dist_max; beyond, max_size, or nothing with stop_at_max (the other fields decide there).
+  auto threshold = [](int d, double min_size, double max_size, double dist_min, double dist_max,
+                      bool stop_at_max) {
+    const int t = field::add("Threshold");
+    field::setNumber(t, "InField", d);
+    field::setNumber(t, "SizeMin", min_size);
+    field::setNumber(t, "SizeMax", max_size);
+    field::setNumber(t, "DistMin", dist_min);
+    field::setNumber(t, "DistMax", dist_max);
+    if (stop_at_max) field::setNumber(t, "StopAtDistMax", 1);
+    return t;
+  };
+  auto curve_distance = [](const std::vector<double>& curves, int points_per_curve) {
+    const int d = field::add("Distance");
+    field::setNumbers(d, "CurvesList", curves);
+    field::setNumber(d, "NumPointsPerCurve", points_per_curve);
+    return d;
+  };
   std::vector<double> fields;
-  if (!fine_curves.empty()) {
-    const int d = gmsh::model::mesh::field::add("Distance");
-    gmsh::model::mesh::field::setNumbers(d, "CurvesList", fine_curves);
-    gmsh::model::mesh::field::setNumber(d, "NumPointsPerCurve", 200);
-    const int t = gmsh::model::mesh::field::add("Threshold");
-    gmsh::model::mesh::field::setNumber(t, "InField", d);
-    gmsh::model::mesh::field::setNumber(t, "SizeMin", s.h_fine);
-    gmsh::model::mesh::field::setNumber(t, "SizeMax", s.h_far);
-    gmsh::model::mesh::field::setNumber(t, "DistMin", 0.0);
-    gmsh::model::mesh::field::setNumber(t, "DistMax", s.fine_dist_max);
-    fields.push_back(t);
-  }
+  if (!fine_curves.empty())
+    fields.push_back(threshold(curve_distance(fine_curves, 200), s.h_fine, s.h_far, 0.0, s.fine_dist_max, false));
   if (!refine_tags.empty()) {
-    const int d = gmsh::model::mesh::field::add("Distance");
-    gmsh::model::mesh::field::setNumbers(d, "PointsList",
-                                         std::vector<double>(refine_tags.begin(), refine_tags.end()));
-    const int t = gmsh::model::mesh::field::add("Threshold");
-    gmsh::model::mesh::field::setNumber(t, "InField", d);
-    gmsh::model::mesh::field::setNumber(t, "SizeMin", s.h_contact);
-    gmsh::model::mesh::field::setNumber(t, "SizeMax", s.h_far);
-    gmsh::model::mesh::field::setNumber(t, "DistMin", s.contact_dist_min);
-    gmsh::model::mesh::field::setNumber(t, "DistMax", s.contact_dist_max);
-    fields.push_back(t);
+    const int d = field::add("Distance");
+    field::setNumbers(d, "PointsList", std::vector<double>(refine_tags.begin(), refine_tags.end()));
+    fields.push_back(threshold(d, s.h_contact, s.h_far, s.contact_dist_min, s.contact_dist_max, false));
   }
-  if (s.h_round > 0 && !round_curves.empty()) {
-    const int d = gmsh::model::mesh::field::add("Distance");
-    gmsh::model::mesh::field::setNumbers(d, "CurvesList", round_curves);
-    gmsh::model::mesh::field::setNumber(d, "NumPointsPerCurve", 20);
-    const int t = gmsh::model::mesh::field::add("Threshold");
-    gmsh::model::mesh::field::setNumber(t, "InField", d);
-    gmsh::model::mesh::field::setNumber(t, "SizeMin", s.h_round);
-    gmsh::model::mesh::field::setNumber(t, "SizeMax", s.h_fine);
-    gmsh::model::mesh::field::setNumber(t, "DistMin", 0.0);
-    gmsh::model::mesh::field::setNumber(t, "DistMax", s.round_dist);
-    gmsh::model::mesh::field::setNumber(t, "StopAtDistMax", 1);  // h_fine beyond: only near the round
-    fields.push_back(t);
-  }
+  if (s.h_round > 0 && !round_curves.empty())  // h_fine beyond corner_dist: only near the rounds
+    fields.push_back(threshold(curve_distance(round_curves, 20), s.h_round, s.h_fine, 0.0, s.corner_dist, true));
   if (s.h_corner > 0 && !corners.empty()) {
     const int c = gmsh::model::mesh::field::add("MathEval");
     gmsh::model::mesh::field::setString(c, "F", corner_size_formula(corners, s));

@@ -22,8 +22,8 @@ struct SizeField {
   // growing linearly to h_fine at corner_dist. 0 = off.
   double h_corner = 0, corner_dist = 0;
   // On every tip edge round of this gear (OutlineCurve::edge_round), growing linearly to h_fine
-  // at round_dist. A round of 0.05 mm beside h_fine elements would leave slivers.
-  double h_round = 0, round_dist = 0;
+  // at corner_dist. A round of 0.05 mm beside h_fine elements would leave slivers. 0 = off.
+  double h_round = 0;
 };
 
 // Mesh of one gear as Gmsh returned it (Gmsh node tags, not yet compacted or oriented).

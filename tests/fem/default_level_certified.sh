@@ -29,6 +29,9 @@ rm -rf "$work" && mkdir -p "$work"
 analyse() {  # analyse CASE_FILE STUDY NAME: re-analyse a shipped study, stdout to $work/NAME.log
   "$gearval" fem "$1" --convergence --from-solutions "$2" --out "$work/$3" > "$work/$3.log" 2> "$work/$3.err"
 }
+no_warning() {  # no_warning NAME: the analysis NAME neither warned nor noted
+  if grep -q "warning\|note" "$work/$1.err"; then cat "$work/$1.err"; exit 1; fi
+}
 expect() {  # expect FILE TEXT
   grep -qF "$2" "$1" || { echo "missing in $1: $2"; cat "$1"; exit 1; }
 }
@@ -57,7 +60,7 @@ expect "$work/default.log" "level 2: largest GCI over 8 of 8 sentinels = 1.368 %
 expect "$work/default.log" "level 3: largest GCI over 8 of 8 sentinels = 0.960 %"
 expect "$work/default.log" "switch_stp_to_dtp L5/4/3: k = 2.31175e+08 / 2.31447e+08 / 2.31501e+08 N/m, p = 0.50"
 expect "$work/default.log" "extended_dtp_before_switch L5/4/3: k = 2.16643e+08 / 2.16734e+08 / 2.17107e+08 N/m, p = 4.13"
-if grep -q "warning\|note" "$work/default.err"; then cat "$work/default.err"; exit 1; fi
+no_warning default
 echo "chen2021, the defaults: level 3 certified (0.960 %; level 2 1.368 %)"
 # chen2021_c025 with the defaults: level 3 certified (0.655 %, the load-extended sentinel before P);
 # level 2 1.032 % (session 17's mesh, only the contact teeth's rounds refined: 0.764 %).
@@ -67,7 +70,7 @@ expect "$work/default_c025.log" "Coarsest level with GCI <= 1 % at every sentine
 expect "$work/default_c025.log" "level 2: largest GCI over 8 of 8 sentinels = 1.032 %"
 expect "$work/default_c025.log" "level 3: largest GCI over 8 of 8 sentinels = 0.655 %"
 expect "$work/default_c025.log" "extended_dtp_before_switch L5/4/3: k = 2.46838e+08 / 2.47037e+08 / 2.47280e+08 N/m, p = 0.61"
-if grep -q "warning\|note" "$work/default_c025.err"; then cat "$work/default_c025.err"; exit 1; fi
+no_warning default_c025
 echo "chen2021_c025, the defaults: level 3 certified (0.655 %; level 2 1.032 %)"
 
 # The ccx penalty-contact study on the sharp tooth (the default up to session 17, now in ccx_penalty/).
@@ -79,7 +82,7 @@ expect "$work/chen2021.log" "level 2: largest GCI over 8 of 8 sentinels = 1.054 
 expect "$work/chen2021.log" "level 3: largest GCI over 8 of 8 sentinels = 0.842 %"
 expect "$work/chen2021.log" "level 4: largest GCI over 8 of 8 sentinels = 0.672 %"
 expect "$work/chen2021.log" "extended_dtp_before_switch L4/3/2: k = 2.19793e+08 / 2.19957e+08 / 2.20152e+08 N/m, p = 0.51"
-if grep -q "warning\|note" "$work/chen2021.err"; then cat "$work/chen2021.err"; exit 1; fi
+no_warning chen2021
 echo "chen2021: recorded verdict holds (the default level 3 certified, 0.842 %; level 1 is not, 1.539 %)"
 
 study=$src/reports/results/chen2021/penalty10_study/convergence_solutions.csv
