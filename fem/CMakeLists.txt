@@ -6,10 +6,13 @@ add_library(gearval_fem
   structured_mesh.cpp
   selftest.cpp
   gci.cpp
+  condensed_body.cpp
   condensed_contact.cpp
+  body_store.cpp
   gear_stiffness.cpp)
 add_library(gearval::fem ALIAS gearval_fem)
 target_include_directories(gearval_fem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gearval_fem
   PUBLIC gearval::meshing gearval::case gearval::analytic gearval::util Eigen3::Eigen
-  PRIVATE gearval_warnings)
+  PRIVATE CHOLMOD::CHOLMOD gearval_warnings)
+target_compile_definitions(gearval_fem PRIVATE GEARVAL_MODEL_VERSION="${GEARVAL_MODEL_VERSION}")

@@ -161,23 +161,18 @@ struct Constraint {
   std::array<std::vector<std::pair<int, Vec>>, 2> terms;
 };
 
-// A gear's condensed view: factorised stiffness and the displacement columns at the nodes of
-// interest for each constraint computed so far.
+// A gear's condensed view at its placement: its compliance block turned by the body's rigid
+// rotation, and the displacement columns at its interest nodes for each constraint computed so far.
 struct GearSystem {
   int body = 0;
-  std::map<std::array<int, 2>, int> row;  // (node, dof) -> row of K_ff (free dofs only)
-  std::set<int> nodes;                    // every node of the body
-  // Row of a free in-plane dof, -1 for a clamped one (no displacement, its load is reacted).
-  int free_row(int node, int dof) const {
-    auto it = row.find({node, dof});
-    return it == row.end() ? -1 : it->second;
-  }
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper> ldlt;
-  std::map<int, int> interest;            // node -> index into X rows (2 per node)
-  Eigen::MatrixXd X;                      // (2 * interest) x constraints: K^-1 b_i at those nodes
-  int dofs = 0;                           // free
-  std::vector<std::array<int, 2>> bore_dofs;  // clamped (node, dof), rows of kbf
-  Eigen::SparseMatrix<double> kbf;        // clamped rows x free columns
+  const CondensedBody* cb = nullptr;
+  const meshing::Mesh* own_mesh = nullptr;
+  int offset = 0;                         // request node id = body node id + offset
+  double c = 1, s = 0;                    // rotation from the body's frame to the request's
+  std::map<int, int> interest;            // request node -> index into X rows (2 per node)
+  Eigen::MatrixXd X;                      // (2 * interest) x constraints: displacements [m/N]
+  Vec to_body(Vec v) const { return {c * v.x + s * v.y, -s * v.x + c * v.y}; }
+  Vec to_request(Vec v) const { return {c * v.x - s * v.y, s * v.x + c * v.y}; }
 };
 
 // The constraint's load pattern on one gear (the gap's sensitivity to that gear's nodal
@@ -199,6 +194,11 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     if (!rq.mode.rotation) return Vec{rq.mode.direction[0], rq.mode.direction[1]};
     const Vec p = X(id);
     return Vec{-(p.y - rq.mode.centre[1]), p.x - rq.mode.centre[0]};
+  };
+  auto sep = [&](int id) {  // initial separation beyond the mesh geometry [m]
+    if (rq.separation.empty()) return 0.0;
+    auto it = rq.separation.find(id);
+    return it == rq.separation.end() ? 0.0 : it->second;
   };
   auto edge_of = [&](const meshing::Face& f) {
     const auto& e = mesh.elements.at(f.element - 1);
@@ -243,7 +243,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const double ln = std::hypot(n.x, n.y);
         c.n = {n.x / ln, n.y / ln};
         c.master_a = a, c.master_b = b, c.wa = 1 - t, c.wb = t;
-        c.g0 = (S.x - qx) * c.n.x + (S.y - qy) * c.n.y;
+        c.g0 = (S.x - qx) * c.n.x + (S.y - qy) * c.n.y + sep(s) + c.wa * sep(a) + c.wb * sep(b);
       }
       if (std::isfinite(best)) out.push_back(c);
     }
@@ -285,6 +285,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     const int sb = cp.slave_body, mb = 1 - sb;
     struct Row {
       double overlap = 0;
+      double separation = 0;  // integral of N times the points' separations [m^2]
       std::map<int, Vec> terms[2];
     };
     std::map<int, Row> rows;
@@ -332,9 +333,12 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
           }
           if (!std::isfinite(best)) continue;
           auto add = [&nu](Vec& v, double s) { v.x += s * nu.x, v.y += s * nu.y; };
+          const int ma = master[hit][0], mb2 = master[hit][1];
+          const double separation = (1 - xi) * sep(a) + xi * sep(b) + (1 - hit_s) * sep(ma) + hit_s * sep(mb2);
           for (const auto& [node, N] : {std::pair{a, 1 - xi}, std::pair{b, xi}}) {
             Row& row = rows[node];
             row.overlap += N * w;
+            row.separation += N * w * separation;
             for (const auto& [k2, M] : {std::pair{a, 1 - xi}, std::pair{b, xi}}) add(row.terms[sb][k2], N * M * w);
             for (const auto& [k2, M] : {std::pair{master[hit][0], 1 - hit_s}, std::pair{master[hit][1], hit_s}})
               add(row.terms[mb][k2], -(N * M * w));
@@ -347,7 +351,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       auto it = rows.find(c.slave);
       c.mortar = it != rows.end() && it->second.overlap > 0;
       if (!c.mortar) continue;  // no master facing it: node-to-segment (far from contact)
-      c.g0 = 0;
+      c.g0 = it->second.separation / it->second.overlap;
       for (int body = 0; body < 2; ++body) {
         c.terms[body].clear();
         for (const auto& [node, v] : it->second.terms[body]) {
@@ -381,9 +385,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   Eigen::VectorXd a_all(np);
   for (std::size_t i = 0; i < np; ++i) a_all[i] = coupling(potential[i]);
 
-  // 2. Each gear: ccx stores its stiffness (bore clamped), gearval factorises it.
+  // 2. Each gear's compliance: given (condensed once, placed rigidly), or condensed here on the
+  //    request mesh onto every node of the contact surfaces.
   const auto& gear_name = rq.body_names;
-  GearSystem gear[2];
   auto ccx_job = [&](const std::string& what, const std::string& deck) {
     CcxJob job;
     job.name = rq.name + " (" + what + ")";
@@ -394,93 +398,68 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     job.keep_heap = rq.keep_heap;
     return job;
   };
+  const bool given = rq.bodies[0].body && rq.bodies[1].body;
+  if (!given && (rq.bodies[0].body || rq.bodies[1].body))
+    throw InputError(fmt::format("{}: one condensed body given without the other", rq.name));
+  CondensedBody own[2];
+  GearSystem gear[2];
   for (int g = 0; g < 2; ++g) {
     GearSystem& G = gear[g];
     G.body = g;
-    BodyDeckSpec spec;
-    spec.title = fmt::format("{}: {} stiffness, unconstrained", rq.name, gear_name[g]);
-    spec.plane = rq.plane;
-    spec.thickness = rq.thickness;
-    spec.youngs_modulus = rq.youngs_modulus;
-    spec.poisson_ratio = rq.poisson_ratio;
-    spec.body = g;
-    spec.clamps = rq.clamps[g];
-    spec.store_matrix = true;
-    CcxJob job = ccx_job(gear_name[g] + "_matrix", write_body_deck(mesh, spec));
-    const CcxRun run = run_ccx(job);
-    res.ccx_s += run.wall_s;
-    res.max_rss_kb = std::max(res.max_rss_kb, run.max_rss_kb);
-    const auto sti = job.dir / "job.sti", dof = job.dir / "job.dof";
-    std::error_code ec;
-    if (!std::filesystem::exists(sti, ec) || !std::filesystem::exists(dof, ec))
-      throw ToolError(fmt::format("ccx job '{}' wrote no stiffness matrix (job.sti / job.dof) (log: {})", job.name,
-                                  (job.dir / "stdout.txt").string()));
-    const StoredStiffness K = parse_stored_stiffness(read_file(sti), read_file(dof), (job.dir / "job").string());
-    // Clamp (the bore): those rows leave the system and give the reactions R = K_cf u_f (ccx's
-    // RF); the free rows form K_ff.
-    std::map<int, std::array<bool, 2>> held;  // node of this body -> clamped in x / y
-    std::size_t expected = 0;
-    for (const auto& cl : rq.clamps[g])
-      for (int id : mesh.node_sets.at(cl.set)) {
-        if (id < 1 || id > static_cast<int>(mesh.nodes.size())) continue;
-        auto& h = held[id];
-        h[0] = h[0] || cl.x, h[1] = h[1] || cl.y;
-      }
-    for (const auto& d : K.dofs) G.nodes.insert(d[0]);
-    for (auto it = held.begin(); it != held.end();)
-      if (!G.nodes.count(it->first)) it = held.erase(it);
-      else expected += it->second[0] + it->second[1], ++it;
-    std::vector<int> index(K.dofs.size(), -1);  // stored row -> free row, or -(1 + clamped row)
-    int n = 0;
-    for (std::size_t i = 0; i < K.dofs.size(); ++i) {
-      const auto& d = K.dofs[i];
-      auto h = held.find(d[0]);
-      if (h != held.end() && d[1] <= 2 && h->second[d[1] - 1]) {
-        index[i] = -1 - static_cast<int>(G.bore_dofs.size());
-        G.bore_dofs.push_back(d);
-      } else {
-        G.row[d] = n;
-        index[i] = n++;
-      }
+    if (given) {
+      const auto& pb = rq.bodies[g];
+      G.cb = pb.body;
+      G.own_mesh = pb.own_mesh;
+      G.offset = pb.node_offset;
+      G.c = std::cos(pb.angle), G.s = std::sin(pb.angle);
+    } else {
+      BodyCondensation bc;
+      bc.name = fmt::format("{} ({}_matrix)", rq.name, gear_name[g]);
+      bc.dir = rq.dir / (gear_name[g] + "_matrix");
+      bc.plane = rq.plane;
+      bc.thickness = rq.thickness;
+      bc.youngs_modulus = rq.youngs_modulus;
+      bc.poisson_ratio = rq.poisson_ratio;
+      bc.body = g;
+      bc.clamps = rq.clamps[g];
+      bc.threads = rq.threads;
+      bc.timeout_s = rq.timeout_s;
+      bc.keep_heap = rq.keep_heap;
+      for (const auto& cp : rq.pairs)
+        for (const auto* name : {&cp.slave_surface, &cp.master_surface})
+          for (const auto& f : mesh.surfaces.at(*name))
+            if (mesh.elements.at(f.element - 1).body == g)
+              for (int v : edge_of(f)) bc.load_nodes.push_back(v);
+      std::set<int> on_body;
+      for (const auto& e : mesh.elements)
+        if (e.body == g)
+          for (int k = 0; k < meshing::node_count(e.type); ++k) on_body.insert(e.nodes[k]);
+      for (int w : rq.watch_nodes)
+        if (on_body.count(w)) bc.interest_nodes.push_back(w);
+      own[g] = condense_body(mesh, bc);
+      res.ccx_s += own[g].ccx_s;
+      res.factor_s += own[g].factor_s;
+      res.columns_s += own[g].condense_s;
+      res.max_rss_kb = std::max(res.max_rss_kb, own[g].max_rss_kb);
+      G.cb = &own[g];
+      G.own_mesh = &mesh;
     }
-    if (G.bore_dofs.size() != expected || expected == 0)
-      throw ToolError(fmt::format("ccx job '{}': job.dof holds {} of the {} clamped degrees of freedom (log: {})",
-                                  job.name, G.bore_dofs.size(), expected, (job.dir / "stdout.txt").string()));
-    G.dofs = n;
-    std::vector<Eigen::Triplet<double>> ff, bf;
-    for (const auto& t : K.upper) {
-      const int i = index[t.row()], j = index[t.col()];
-      if (i >= 0 && j >= 0) ff.emplace_back(std::min(i, j), std::max(i, j), t.value());
-      else if (i < 0 && j >= 0) bf.emplace_back(-1 - i, j, t.value());
-      else if (j < 0 && i >= 0) bf.emplace_back(-1 - j, i, t.value());
-    }
-    Eigen::SparseMatrix<double> M(n, n);
-    M.setFromTriplets(ff.begin(), ff.end());
-    G.kbf.resize(static_cast<Eigen::Index>(G.bore_dofs.size()), n);
-    G.kbf.setFromTriplets(bf.begin(), bf.end());
-    const auto t_factor = Clock::now();
-    G.ldlt.compute(M);
-    res.factor_s += since(t_factor);
-    if (G.ldlt.info() != Eigen::Success || (G.ldlt.vectorD().array() <= 0).any())
-      throw ToolError(fmt::format("{}: the {} stiffness from ccx job '{}' is not positive definite (log: {})",
-                                  rq.name, gear_name[g], job.name, (job.dir / "stdout.txt").string()));
-    // Nodes of interest: every node a potential constraint touches on this gear, and the watched ones.
-    std::set<int> nodes;
+    for (std::size_t i = 0; i < G.cb->interest_nodes.size(); ++i)
+      G.interest[G.cb->interest_nodes[i] + G.offset] = static_cast<int>(i);
+    G.X.resize(2 * static_cast<Eigen::Index>(G.interest.size()), 0);
+    // Every node a constraint can touch must carry a condensed load.
     for (const auto* list : {&potential, &reverse})
       for (const auto& c : *list)
-        for (const auto& [node, w] : pattern(c, g)) nodes.insert(node);
-    for (int w : rq.watch_nodes)
-      if (G.nodes.count(w)) nodes.insert(w);
-    for (int v : nodes) {
-      if (!G.nodes.count(v))
-        throw InputError(fmt::format("{}: contact node {} is not on the {}", rq.name, v, gear_name[g]));
-      const int k = static_cast<int>(G.interest.size());
-      G.interest[v] = k;
-    }
-    G.X.resize(2 * static_cast<Eigen::Index>(G.interest.size()), 0);
+        for (const auto& [node, w] : pattern(c, g))
+          if (G.cb->load_index(node - G.offset) < 0)
+            throw InputError(fmt::format("{}: contact node {} of the {} has no condensed load (not on a contact "
+                                         "surface of the condensed body)", rq.name, node, gear_name[g]));
   }
-  res.dofs_pinion = gear[0].dofs;
-  res.dofs_wheel = gear[1].dofs;
+  for (int w : rq.watch_nodes)
+    if (!gear[0].interest.count(w) && !gear[1].interest.count(w))
+      throw InputError(fmt::format("{}: watch node {} is not among the condensed bodies' nodes of interest", rq.name, w));
+  res.dofs_pinion = gear[0].cb->free_dofs;
+  res.dofs_wheel = gear[1].cb->free_dofs;
 
   // Displacement columns for constraints [from, to) of `active`.
   std::vector<std::size_t> active;  // indices into potential, in the order of the X columns
@@ -488,20 +467,21 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     const auto t_columns = Clock::now();
     const Eigen::Index m = static_cast<Eigen::Index>(active.size()), add = m - static_cast<Eigen::Index>(from);
     for (auto& G : gear) {
-      Eigen::MatrixXd B = Eigen::MatrixXd::Zero(G.dofs, add);
-      for (Eigen::Index j = 0; j < add; ++j)
-        for (const auto& [node, w] : pattern(potential[active[from + j]], G.body)) {
-          if (const int i = G.free_row(node, 1); i >= 0) B(i, j) += w.x;
-          if (const int i = G.free_row(node, 2); i >= 0) B(i, j) += w.y;
-        }
-      const Eigen::MatrixXd U = G.ldlt.solve(B);
+      const Eigen::Index ni = static_cast<Eigen::Index>(G.interest.size());
       G.X.conservativeResize(Eigen::NoChange, m);
-      for (const auto& [node, k] : G.interest)
-        for (int d = 0; d < 2; ++d) {
-          const int i = G.free_row(node, d + 1);
-          if (i >= 0) G.X.block(2 * k + d, from, 1, add) = U.row(i);
-          else G.X.block(2 * k + d, from, 1, add).setZero();
+      Eigen::VectorXd col(2 * ni);
+      for (Eigen::Index j = 0; j < add; ++j) {
+        col.setZero();
+        for (const auto& [node, w] : pattern(potential[active[from + j]], G.body)) {
+          const Eigen::Index l = G.cb->load_index(node - G.offset);
+          const Vec wb = G.to_body(w);
+          col += wb.x * G.cb->compliance.col(2 * l) + wb.y * G.cb->compliance.col(2 * l + 1);
         }
+        for (Eigen::Index k = 0; k < ni; ++k) {
+          const Vec u = G.to_request({col[2 * k], col[2 * k + 1]});
+          G.X(2 * k, from + j) = u.x, G.X(2 * k + 1, from + j) = u.y;
+        }
+      }
     }
     res.columns_s += since(t_columns);
   };
@@ -620,7 +600,8 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         c.master_a = a, c.master_b = b, c.wa = 1 - tt, c.wb = tt;
       }
       const Vec S0 = X(c.slave), A0 = X(c.master_a), B0 = X(c.master_b);
-      c.g0 = (S0.x - c.wa * A0.x - c.wb * B0.x) * c.n.x + (S0.y - c.wa * A0.y - c.wb * B0.y) * c.n.y;
+      c.g0 = (S0.x - c.wa * A0.x - c.wb * B0.x) * c.n.x + (S0.y - c.wa * A0.y - c.wb * B0.y) * c.n.y + sep(c.slave) +
+             c.wa * sep(c.master_a) + c.wb * sep(c.master_b);
       if (in_contact[i] > 0) {
         const Constraint& o = potential[i];
         const Vec P{o.wa * X(o.master_a).x + o.wb * X(o.master_b).x, o.wa * X(o.master_a).y + o.wb * X(o.master_b).y};
@@ -735,7 +716,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         if (d >= best) continue;
         best = d;
         const double L = std::sqrt(L2);
-        gap = ((S.x - qx) * dy - (S.y - qy) * dx) / L;  // > 0 on the outward side of the edge
+        gap = ((S.x - qx) * dy - (S.y - qy) * dx) / L + sep(node) + (1 - tt) * sep(a) + tt * sep(b);  // > 0 outside
         slide = std::hypot(A0.x + tt * (B0.x - A0.x) - Q0.x, A0.y + tt * (B0.y - A0.y) - Q0.y);
       }
       return std::pair{gap, slide};
@@ -776,35 +757,42 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   }
   const double own_s = since(t_solve);
 
-  // 4. Wheel-bore reactions at the middle torque, R = K_bf K_ff^-1 f; with rq.ccx_recheck ccx
-  //    re-solves each gear under the same nodal forces, and its displacements and reactions must
-  //    agree (a check of the whole matrix path: reading, dof map, clamping, factorisation).
+  // 4. Wheel-bore reactions at the middle torque, R = K_cf K_ff^-1 f - f_c; with rq.ccx_recheck
+  //    ccx re-solves each gear (on its own mesh, in its own frame) under the same nodal forces, and
+  //    its displacements and reactions must agree (a check of the whole matrix path: reading, dof
+  //    map, clamping, factorisation, condensation, placement).
   const std::size_t mid = rq.loads.size() / 2;
   double du = 0, umax = 0, dr = 0, rmax = 0;
   for (const auto& G : gear) {
-    std::map<int, Vec> f;
+    std::map<int, Vec> f;  // body node id -> load in the body's frame [N]
     for (std::size_t j = 0; j < active.size(); ++j)
       for (const auto& [node, w] : pattern(potential[active[j]], G.body)) {
         const double l = qp[mid].force[static_cast<Eigen::Index>(j)];
-        f[node].x += l * w.x, f[node].y += l * w.y;
+        const Vec wb = G.to_body(w);
+        f[node - G.offset].x += l * wb.x, f[node - G.offset].y += l * wb.y;
       }
-    Eigen::VectorXd load = Eigen::VectorXd::Zero(G.dofs);
+    const CondensedBody& cb = *G.cb;
+    Eigen::VectorXd load = Eigen::VectorXd::Zero(cb.compliance.cols());
     for (const auto& [node, v] : f) {
-      if (const int i = G.free_row(node, 1); i >= 0) load[i] += v.x;
-      if (const int i = G.free_row(node, 2); i >= 0) load[i] += v.y;
+      const Eigen::Index l = cb.load_index(node);
+      load[2 * l] += v.x, load[2 * l + 1] += v.y;
     }
     // Support force R_c = K_cf u_f - f_c (a load on a clamped dof goes straight into the support).
-    const Eigen::VectorXd internal = G.kbf * G.ldlt.solve(load);
-    Eigen::VectorXd reaction = internal;
-    for (std::size_t k = 0; k < G.bore_dofs.size(); ++k) {
-      auto it = f.find(G.bore_dofs[k][0]);
-      if (it != f.end()) reaction[static_cast<Eigen::Index>(k)] -= G.bore_dofs[k][1] == 1 ? it->second.x : it->second.y;
+    const Eigen::VectorXd internal = cb.support * load;
+    std::map<int, Vec> R;  // request node -> reaction in the request frame [N]
+    {
+      std::map<int, Vec> local;
+      for (std::size_t k = 0; k < cb.support_dofs.size(); ++k) {
+        const auto [node, d] = cb.support_dofs[k];
+        double r = internal[static_cast<Eigen::Index>(k)];
+        auto it = f.find(node);
+        if (it != f.end()) r -= d == 1 ? it->second.x : it->second.y;
+        (d == 1 ? local[node].x : local[node].y) = r;
+      }
+      for (const auto& [node, v] : local) R[node + G.offset] = G.to_request(v);
     }
-    std::map<int, std::array<double, 2>> R;  // bore node -> reaction [N]
-    for (std::size_t k = 0; k < G.bore_dofs.size(); ++k)
-      R[G.bore_dofs[k][0]][G.bore_dofs[k][1] - 1] = reaction[static_cast<Eigen::Index>(k)];
     if (G.body == 1)
-      for (const auto& [node, v] : R) res.support_ids.push_back(node), res.support_forces.push_back(v);
+      for (const auto& [node, v] : R) res.support_ids.push_back(node), res.support_forces.push_back({v.x, v.y});
     if (!rq.ccx_recheck) continue;
     BodyDeckSpec spec;
     spec.title = fmt::format("{}: {} under the condensed contact forces at load {}", rq.name, gear_name[G.body],
@@ -818,9 +806,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     spec.store_matrix = false;
     for (const auto& [node, v] : f)
       if (v.x != 0 || v.y != 0) spec.loads.push_back({node, v.x, v.y}), spec.displacement_nodes.push_back(node);
-    CcxJob job = ccx_job(gear_name[G.body] + "_check", write_body_deck(mesh, spec));
+    CcxJob job = ccx_job(gear_name[G.body] + "_check", write_body_deck(*G.own_mesh, spec));
     std::set<int> clamped_nodes;
-    for (const auto& d : G.bore_dofs) clamped_nodes.insert(d[0]);
+    for (const auto& d : cb.support_dofs) clamped_nodes.insert(d[0]);
     const int nf = static_cast<int>(clamped_nodes.size());
     job.expected = {{"displacements", "WATCH", 1.0, static_cast<int>(spec.displacement_nodes.size()), 3, true},
                     {"forces", "FIXED", 1.0, nf, 3, true}};
@@ -828,9 +816,11 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     res.ccx_s += run.wall_s;
     res.max_rss_kb = std::max(res.max_rss_kb, run.max_rss_kb);
     const DatBlock& U = *run.dat.find("displacements", "WATCH", 1.0);
+    const Eigen::VectorXd u_body = cb.compliance * load;
     for (std::size_t i = 0; i < U.ids.size(); ++i) {
-      const int k = G.interest.at(U.ids[i]);
-      const double ux = G.X.row(2 * k).dot(qp[mid].force), uy = G.X.row(2 * k + 1).dot(qp[mid].force);
+      const int k = cb.interest_index(U.ids[i]);
+      if (k < 0) continue;
+      const double ux = u_body[2 * k], uy = u_body[2 * k + 1];
       du = std::max(du, std::hypot(U.values[i][0] - ux, U.values[i][1] - uy));
       umax = std::max(umax, std::hypot(ux, uy));
     }
@@ -840,11 +830,11 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     std::map<std::array<int, 2>, double> rf;
     for (std::size_t i = 0; i < RF.ids.size(); ++i)
       for (int d = 0; d < 2; ++d) rf[{RF.ids[i], d + 1}] = RF.values[i][d];
-    for (std::size_t k = 0; k < G.bore_dofs.size(); ++k) {
-      const auto it = rf.find(G.bore_dofs[k]);
+    for (std::size_t k = 0; k < cb.support_dofs.size(); ++k) {
+      const auto it = rf.find(cb.support_dofs[k]);
       if (it == rf.end())
         throw ToolError(fmt::format("ccx job '{}' printed no reaction at node {} (log: {})", job.name,
-                                    G.bore_dofs[k][0], (job.dir / "stdout.txt").string()));
+                                    cb.support_dofs[k][0], (job.dir / "stdout.txt").string()));
       const double mine = internal[static_cast<Eigen::Index>(k)];
       dr = std::max(dr, std::abs(it->second - mine));
       rmax = std::max(rmax, std::abs(mine));

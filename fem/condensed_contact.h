@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "fem/ccx_deck.h"
+#include "fem/condensed_body.h"
 #include "fem/fem_settings.h"
 #include "meshing/mesh_model.h"
 
@@ -94,6 +95,21 @@ struct CondensedRequest {
   // mortar_facing_angle [rad] add nothing (flank on flank: < 5 deg; a tooth tip face: ~60).
   bool mortar = false;
   double mortar_facing_angle = 30.0 * 3.14159265358979323846 / 180.0;
+  // Bodies condensed beforehand (condense_body), both or neither; without them both are condensed
+  // here on `mesh`. Each is the body of `mesh` turned rigidly by `angle` about `centre` from the
+  // mesh it was condensed on (`own_mesh`, whose node ids are this mesh's minus `node_offset`).
+  struct PlacedBody {
+    const CondensedBody* body = nullptr;
+    const meshing::Mesh* own_mesh = nullptr;
+    double angle = 0;
+    std::array<double, 2> centre{};
+    int node_offset = 0;
+  };
+  std::array<PlacedBody, 2> bodies;
+  // Initial separation of surface nodes beyond what the mesh geometry gives [m], e.g. the wear
+  // depth of a worn flank on a healthy mesh (fem.wear_representation = "gap"): a row's gap grows by
+  // the separations of its slave and master points, interpolated like the points themselves.
+  std::map<int, double> separation;
 };
 
 struct CondensedState {

@@ -25,6 +25,10 @@ enum class SlaveChoice { tip_side, pinion, wheel };
 // frictionless node-to-segment contact, one factorisation per gear instead of 55-97 Newton
 // iterations of the pair.
 enum class ContactSolver { ccx, condensed };
+// How a worn state enters the condensed FE reference: the wear depth as an initial separation of
+// the healthy flanks in the gap function (the bodies are condensed once for every wear state), or
+// the worn profile meshed (new bodies per wear state; the check of the former).
+enum class WearRepresentation { gap, geometry };
 enum class GciReference {
   finest_triplet,  // Roache's GCI of every level against the Richardson extrapolate of the three
                    // finest levels solved: u_L = Fs |k_L - k_ext| / k_L (the finest level's is its
@@ -43,6 +47,11 @@ struct FemSettings {
   // position of a run (the first, n + 1-th, ...): a check of the matrix path, 7 s of a 20 s solve
   // at level 3, and the same code for every position (fem/README.md, "Condensed contact").
   int condensed_recheck_every = 8;
+  // Condensed solver: each gear meshed and condensed once and placed rigidly at every position
+  // (false), or the pair re-meshed at each position with nodes on the kinematic contact points and
+  // both gears condensed for that position alone (true: the cross-check, about 15 x slower).
+  bool mesh_per_position = false;
+  WearRepresentation wear_representation = WearRepresentation::gap;
   // Condensed solver: constraints linearised about the unloaded geometry (small sliding), or
   // re-projected on the deformed geometry until the contact points stop moving (finite sliding;
   // fem/README.md, "Condensed contact").

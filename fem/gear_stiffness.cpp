@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <chrono>
+#include <memory>
 #include <cmath>
 #include <iterator>
 #include <limits>
@@ -18,6 +20,7 @@
 #include "fem/condensed_contact.h"
 #include "harness/case_file.h"
 #include "meshing/gear_pair_mesh.h"
+#include "fem/body_store.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
@@ -96,6 +99,22 @@ std::map<int, double> tributary(const Mesh& m, const std::vector<meshing::Face>&
     }
   }
   return w;
+}
+
+// Largest chord sagitta L^2 / (8 rho) of the surface's edges within 2 L of point x [m].
+double chord_sagitta(const Mesh& m, const std::vector<meshing::Face>& faces, const std::array<double, 2>& x,
+                     double rho) {
+  double s = 0;
+  for (const auto& f : faces) {
+    const auto& e = m.elements.at(f.element - 1);
+    const auto en = edge_nodes(e.type, f.face);
+    const auto& A = m.nodes.at(e.nodes[en.a] - 1);
+    const auto& B = m.nodes.at(e.nodes[en.b] - 1);
+    const double L = std::hypot(B.x - A.x, B.y - A.y);
+    if (std::hypot(0.5 * (A.x + B.x) - x[0], 0.5 * (A.y + B.y) - x[1]) < 2 * L && rho > 0)
+      s = std::max(s, L * L / (8 * rho));
+  }
+  return s;
 }
 
 double angle_between(double ax, double ay, double bx, double by) {
@@ -178,14 +197,33 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   r.torque = T;
   r.level = rq.level;
 
-  // 1. Mesh at this position.
-  meshing::MeshRequest mr;
-  mr.theta = rq.theta;
-  mr.wear = rq.wear;
-  mr.settings = c.mesh;
-  mr.settings.level = rq.level;
-  mr.timeout_seconds = c.fem.timeout;
-  meshing::GearPairModel model = meshing::build_gear_pair_mesh(c, mr);
+  // 1. The pair at this position: the gear bodies (meshed and condensed once) turned into place,
+  //    or a mesh of its own (fem.mesh_per_position, ccx's contact).
+  const bool placed = c.fem.contact_solver == ContactSolver::condensed && !c.fem.mesh_per_position;
+  const bool wear_as_gap = placed && rq.wear && c.fem.wear_representation == WearRepresentation::gap;
+  std::shared_ptr<const CondensedGears> bodies;
+  meshing::GearPairModel model;
+  if (placed) {
+    BodyRequest br;
+    br.level = rq.level;
+    br.worn_geometry = wear_as_gap ? nullptr : rq.wear;
+    br.store = rq.body_store;
+    br.work = rq.body_store.empty() ? rq.dir / "bodies" : rq.body_store / "work";
+    const auto t_bodies = std::chrono::steady_clock::now();
+    bodies = condensed_gears(c, br);
+    r.body_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_bodies).count();
+    model = meshing::place_gear_bodies(bodies->mesh, rq.theta, rq.wear, c.name);
+  } else {
+    meshing::MeshRequest mr;
+    mr.theta = rq.theta;
+    mr.wear = rq.wear;
+    mr.settings = c.mesh;
+    mr.settings.level = rq.level;
+    mr.timeout_seconds = c.fem.timeout;
+    model = meshing::build_gear_pair_mesh(c, mr);
+  }
+  std::unique_ptr<meshing::FlankWearDepth> wear_depth;
+  if (wear_as_gap) wear_depth = std::make_unique<meshing::FlankWearDepth>(c.gear, c.mesh, *rq.wear);
   r.theta_reduced = model.theta_reduced;
   r.base_radius = model.pinion_base_radius;
   r.mesh_s = model.mesh_seconds;
@@ -209,6 +247,8 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   std::set<int> drive_nodes;
   std::map<int, int> slave_node_pair, slave_element_pair;  // 2-D node / element -> index in model.pairs
   bool touching = false;  // some drive-flank pair touches in the initial geometry
+  bool initial_gap_failed = false;
+  r.initial_gap_tolerance = gap_tolerance;
   std::vector<std::string> slave_surface(model.pairs.size());
   for (std::size_t i = 0; i < model.pairs.size(); ++i) {
     const auto& p = model.pairs[i];
@@ -255,8 +295,22 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     // built in (the pair with the smallest wear gap touches). Where the kinematic contact point
     // is not on the modelled involutes (undercut, c* = 0.5) there is nothing to measure.
     if (p.in_contact && p.on_flanks) {
-      r.max_initial_gap = std::max(r.max_initial_gap, std::abs(p.gap - p.wear_gap));
-      touching = touching || std::abs(p.gap) <= gap_tolerance;
+      // A placed mesh has no node on the kinematic point: its chords lie inside the involutes by
+      // up to L^2 / (8 rho) on either flank (L the edge length there, rho = r_b xi the radius of
+      // curvature). Worn flanks meshed healthy carry the wear depth as a separation.
+      double gap = p.gap, tolerance = gap_tolerance;
+      if (wear_depth)
+        gap += wear_depth->at_roll(0, p.kinematics.roll_pinion) + wear_depth->at_roll(1, p.kinematics.roll_wheel);
+      if (placed)
+        tolerance += chord_sagitta(mesh, mesh.surfaces.at(p.pinion_surface), p.contact_point,
+                                   pair.pinion().base_radius * p.kinematics.roll_pinion) +
+                     chord_sagitta(mesh, mesh.surfaces.at(p.wheel_surface), p.contact_point,
+                                   pair.wheel().base_radius * p.kinematics.roll_wheel);
+      pr.initial_gap = gap;
+      r.max_initial_gap = std::max(r.max_initial_gap, std::abs(gap - p.wear_gap));
+      r.initial_gap_tolerance = std::max(r.initial_gap_tolerance, tolerance);
+      if (std::abs(gap - p.wear_gap) > tolerance) initial_gap_failed = true;
+      touching = touching || std::abs(gap) <= tolerance;
     }
     if (p.in_contact && !p.on_flanks)
       r.warnings.push_back(fmt::format("pair {}: kinematic contact point off the modelled involutes (unloaded "
@@ -356,10 +410,36 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     cr.threads = c.fem.threads;
     cr.timeout_s = c.fem.timeout;
     cr.keep_heap = c.fem.ccx_keep_heap;
-    cr.ccx_recheck = rq.ccx_recheck;
+    // Placed bodies had their matrix path checked by ccx once, when they were condensed.
+    cr.ccx_recheck = rq.ccx_recheck && !placed;
     cr.finite_sliding = c.fem.condensed_finite_sliding;
     cr.corner_angle = c.fem.condensed_corner_angle;
     cr.mortar = c.fem.condensed_mortar;
+    if (bodies) {
+      const int pinion_nodes = static_cast<int>(bodies->mesh.body[0].nodes.size());
+      cr.bodies[0] = {&bodies->body[0], &bodies->mesh.body[0], model.body_rotation[0], model.pinion_centre, 0};
+      cr.bodies[1] = {&bodies->body[1], &bodies->mesh.body[1], model.body_rotation[1], model.wheel_centre,
+                      pinion_nodes};
+    }
+    if (wear_depth)  // the wear depth of every node of a drive flank, as a separation
+      for (std::size_t i = 0; i < model.pairs.size(); ++i)
+        for (int body = 0; body < 2; ++body) {
+          const std::string& flank = body == 0 ? model.pairs[i].pinion_surface : model.pairs[i].wheel_surface;
+          const std::string tip = fmt::format("{}_tip_{}", body == 0 ? "pinion" : "wheel", model.pairs[i].pair);
+          const auto& centre = body == 0 ? model.pinion_centre : model.wheel_centre;
+          for (const auto* name : {&flank, &tip}) {
+            auto it = mesh.surfaces.find(*name);
+            if (it == mesh.surfaces.end()) continue;
+            for (const auto& f : it->second) {
+              const auto& e = mesh.elements.at(f.element - 1);
+              const auto en = edge_nodes(e.type, f.face);
+              for (int k : {en.a, en.b}) {
+                const auto& n = mesh.nodes.at(e.nodes[k] - 1);
+                cr.separation[e.nodes[k]] = wear_depth->at_radius(body, std::hypot(n.x - centre[0], n.y - centre[1]));
+              }
+            }
+          }
+        }
     const CondensedResult cres = solve_condensed(mesh, cr);
     r.warnings.insert(r.warnings.end(), cres.warnings.begin(), cres.warnings.end());
     r.nodes = static_cast<int>(mesh.nodes.size());
@@ -688,9 +768,9 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   }
   if (r.reaction_angle > 2 * reaction_tolerance)
     r.warnings.push_back(fmt::format("wheel-bore reaction {:.2e} rad off the line of action", r.reaction_angle));
-  if (r.max_initial_gap > gap_tolerance)
-    r.check_failures.push_back(
-        fmt::format("initial drive-flank gap off its expected value by {:.3e} m > 0.1 um", r.max_initial_gap));
+  if (initial_gap_failed)
+    r.check_failures.push_back(fmt::format("initial drive-flank gap off its expected value by {:.3e} m > {:.3e} m",
+                                           r.max_initial_gap, r.initial_gap_tolerance));
   if (!touching) r.check_failures.push_back("no drive-flank pair touches in the initial geometry");
 
   // Coast side under the highest load solved.

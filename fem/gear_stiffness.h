@@ -50,6 +50,9 @@ struct PositionRequest {
   const analytic::WearState* wear = nullptr;  // nullptr = healthy
   int level = 2;                              // mesh level (fem.level)
   bool ccx_recheck = true;  // fem.contact_solver = condensed: ccx re-solves both gears as a check
+  // Store of condensed gear bodies shared by the solves of a run (fem/body_store.h); "" = this
+  // process's memory only.
+  std::filesystem::path body_store;
 };
 
 struct PairResult {
@@ -78,6 +81,7 @@ struct PositionResult {
   double moment_error = 0;      // wheel-bore moment about C2 / (T r_b2 / r_b1) - 1 (diagnostic)
   double torque_balance_error = 0;  // -(wheel-bore moment about C1) / T - 1 (exact identity)
   double max_initial_gap = 0;   // max |gap - wear_gap| over kinematic contact pairs [m]
+  double initial_gap_tolerance = 0;  // its bound: 0.1 um, plus the chord sagittas of a placed mesh [m]
   double coast_gap_initial = 0, coast_gap_loaded = 0;  // smallest coast-side gap [m]
   int loaded_pairs = 0;         // pairs carrying > 1 % of T / r_b1
   std::vector<PairResult> pairs;
@@ -85,6 +89,7 @@ struct PositionResult {
   std::vector<std::string> warnings;
   // Metadata (never written into data files: not reproducible)
   double solve_s = 0, mesh_s = 0;
+  double body_s = 0;            // waiting for / building the condensed bodies (0 when reused)
   long max_rss_kb = 0;
 };
 

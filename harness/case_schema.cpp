@@ -295,6 +295,20 @@ std::vector<CaseKey> build_schema() {
                        {"node_to_segment", "mortar"}, [](Case& c, const std::string& v) {
                          c.fem.condensed_mortar = v == "mortar";
                        }));
+    s.push_back(flag("fem.mesh_per_position", false,
+                     "with fem.contact_solver = condensed: each gear meshed, assembled and condensed once and "
+                     "turned into place at every position (false), or the pair re-meshed at each position with a "
+                     "node on every kinematic contact point and both gears condensed for it alone (true: the "
+                     "cross-check, ~15x slower)",
+                     [](Case& c, bool v) { c.fem.mesh_per_position = v; }));
+    s.push_back(choice("fem.wear_representation", "gap",
+                       "with fem.contact_solver = condensed and a worn state: the wear depth enters the contact as an "
+                       "initial separation of the healthy flanks (gap: one condensation for every wear state), or "
+                       "the worn profile is meshed (geometry: its own bodies per wear state, the check)",
+                       {"gap", "geometry"}, [](Case& c, const std::string& v) {
+                         c.fem.wear_representation =
+                             v == "gap" ? fem::WearRepresentation::gap : fem::WearRepresentation::geometry;
+                       }));
     s.push_back(choice("fem.load_control", "auto",
                        "pinion hub load: auto (torque for node_to_surface, rotation for surface_to_surface "
                        "contact), torque T, or rotation (prescribed rotations bracketing T; torque from the "

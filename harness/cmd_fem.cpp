@@ -57,6 +57,8 @@ struct FemOptions {
   std::string from_solutions;  // re-analyse an earlier study's convergence_solutions.csv
   double penalty_factor = 0;
   std::string contact_solver;  // "" = the case's fem.contact_solver
+  std::string body_store;      // shared store of condensed gear bodies ("" = memory only)
+  std::string mesh_per_position, wear_representation;  // "" = the case's
 };
 
 struct Task {
@@ -77,7 +79,7 @@ struct Outcome {
 // Solves the tasks `jobs` at a time, starting them in `order` (default: as given); the outcomes
 // keep the task order.
 std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, const fs::path& work, int jobs,
-                               std::vector<std::size_t> order = {}) {
+                               const fs::path& body_store, std::vector<std::size_t> order = {}) {
   if (order.empty()) {
     order.resize(tasks.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -99,6 +101,7 @@ std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, co
       rq.wear = t.wear;
       rq.level = t.level;
       rq.ccx_recheck = i % static_cast<std::size_t>(std::max(1, c.fem.condensed_recheck_every)) == 0;
+      rq.body_store = body_store;
       try {
         o.result = fem::solve_position(c, rq);
         o.ok = true;
@@ -385,7 +388,7 @@ void convergence(const Case& c, const FemOptions& o, const std::vector<int>& lev
     }
   // Largest levels first: the slowest jobs start early, so the pool drains evenly.
   std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) { return a.level > b.level; });
-  const auto res = run_tasks(c, tasks, out / "work", o.jobs);
+  const auto res = run_tasks(c, tasks, out / "work", o.jobs, o.body_store);
 
   std::vector<StudySolve> solves;
   bool failed = false;
@@ -420,6 +423,15 @@ void run_fem(const FemOptions& o) {
   if (!o.contact_solver.empty()) {
     c.fem.contact_solver = o.contact_solver == "ccx" ? fem::ContactSolver::ccx : fem::ContactSolver::condensed;
     c.values["fem.contact_solver"] = o.contact_solver;
+  }
+  if (!o.mesh_per_position.empty()) {
+    c.fem.mesh_per_position = o.mesh_per_position == "true";
+    c.values["fem.mesh_per_position"] = c.fem.mesh_per_position;
+  }
+  if (!o.wear_representation.empty()) {
+    c.fem.wear_representation =
+        o.wear_representation == "gap" ? fem::WearRepresentation::gap : fem::WearRepresentation::geometry;
+    c.values["fem.wear_representation"] = o.wear_representation;
   }
   const analytic::GearPair pair(c.gear);
   const fs::path out(o.out);
@@ -481,7 +493,7 @@ void run_fem(const FemOptions& o) {
     }
   std::vector<double> task_thetas;
   for (const Task& t : tasks) task_thetas.push_back(t.theta);
-  const auto res = run_tasks(c, tasks, out / "work", o.jobs, fem::hardest_first(pair, task_thetas));
+  const auto res = run_tasks(c, tasks, out / "work", o.jobs, o.body_store, fem::hardest_first(pair, task_thetas));
   write_file_atomic(out / "tvms_fem.csv", tvms_csv(res));
   write_file_atomic(out / "tvms_fem_timing.csv", timing_csv(res));
   const int rc = verdict(res);
@@ -511,6 +523,12 @@ void add_fem_commands(CLI::App& app) {
                   "fem.gci_reference)");
   cmd->add_option("--contact-solver", o.contact_solver, "override fem.contact_solver (ccx or condensed)")
       ->check(CLI::IsMember({"ccx", "condensed"}));
+  cmd->add_option("--body-store", o.body_store,
+                  "directory of condensed gear bodies shared between runs (default: none, kept in memory)");
+  cmd->add_option("--mesh-per-position", o.mesh_per_position, "override fem.mesh_per_position (true or false)")
+      ->check(CLI::IsMember({"true", "false"}));
+  cmd->add_option("--wear-representation", o.wear_representation, "override fem.wear_representation (gap or geometry)")
+      ->check(CLI::IsMember({"gap", "geometry"}));
   cmd->add_option("--penalty-factor", o.penalty_factor, "override fem.penalty_factor (K = factor E / h)")
       ->check(CLI::PositiveNumber);
   cmd->callback([] { run_fem(o); });

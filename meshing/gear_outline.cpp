@@ -427,6 +427,7 @@ GearOutline build_outline(const OutlineSpec& spec) {
         c.tooth = label;
         c.fine = fine;
         c.surface = surface;
+        c.contact_refine = spec.refine_surface_flanks && !surface.empty();
         c.exact = [drive_local, glob](double xi) { return glob(drive_local(xi)); };
         for (double xi : involute_rolls(cuts[i], cuts[i + 1], rb, spacing)) {
           c.params.push_back(xi);

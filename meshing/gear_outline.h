@@ -28,6 +28,7 @@ struct OutlineCurve {
   std::function<Point2(double)> exact;  // param -> global point on the true curve
   std::string surface;      // contact surface name ("" if none)
   bool edge_round = false;  // arc of a tip edge round (meshed at SizeField::h_round)
+  bool contact_refine = false;  // meshed at the contact size along its whole length
 };
 
 struct GearOutline {
@@ -88,6 +89,10 @@ struct OutlineSpec {
   std::vector<int> end_refine_labels;
   // Those teeth's involute starts also become corner_points (the undercut lip is a convex edge).
   bool end_corner_refine = false;
+  // Every drive flank with a contact surface is meshed at the contact size along its whole length
+  // (a mesh valid at every pinion rotation, placed by a rigid rotation), instead of around
+  // refine_points only.
+  bool refine_surface_flanks = false;
 };
 
 // A circular round of radius rho tangent to the upper (drive) flank X(xi) and to the tip circle,

@@ -11,6 +11,7 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <thread>
 
 #include "harness/case_file.h"
 #include "meshing/gear_outline.h"
@@ -429,87 +430,107 @@ MeshQuality mesh_quality(const Mesh& m) {
   return q;
 }
 
-GearPairModel build_gear_pair_mesh(const Case& c, const MeshRequest& request) {
-  return build_gear_pair_mesh(c.gear, request, c.name);
-}
+namespace {
 
-GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
-                                   const MeshRequest& request, const std::string& case_name) {
-  const std::string context = fmt::format("case {}, theta {:.9g} rad", case_name, request.theta);
-  const MeshSettings& st = request.settings;
-  if (!std::isfinite(request.theta))
-    throw InputError(fmt::format("{}: theta must be finite", context));
-  if (st.level < 0 || st.level > 12)
-    throw InputError(fmt::format("{}: mesh level {} outside [0, 12]", context, st.level));
-  if (st.teeth_modelled < 3)
-    throw InputError(fmt::format("{}: teeth_modelled {} < 3 (the entering, the leaving and the "
-                                 "next pair must be modelled)", context, st.teeth_modelled));
-  const analytic::GearPair pair = [&] {
+// Tooth profiles, wear and the placement of both gears' teeth from the meshing kinematics: what
+// the in-place pair mesh and the gear bodies share.
+class PairLayout {
+ public:
+  PairLayout(const analytic::GearPairParameters& params, const MeshSettings& st, const analytic::WearState* wear,
+             const std::string& context)
+      : params_(params), st_(st), context_(context), pair_(make_pair(params, context)) {
+    analytic::ToothProfileOptions po;
+    po.model = st.geometry == ProfileGeometry::generated ? analytic::ProfileModel::rack_generated
+                                                         : analytic::ProfileModel::idealised;
+    po.fillet_radius_coefficient = st.fillet_radius_coefficient;
     try {
-      return analytic::GearPair(params);
+      tp_p_ = std::make_unique<ToothProfile>(pair_.pinion(), po);
+      tp_w_ = std::make_unique<ToothProfile>(pair_.wheel(), po);
     } catch (const InputError& e) {
       throw InputError(fmt::format("{}: {}", context, e.what()));
     }
-  }();
-  const GearGeometry& gp = pair.pinion();
-  const GearGeometry& gw = pair.wheel();
-  const double a0 = params.pressure_angle, a = pair.centre_distance();
-  const int z1 = gp.teeth, z2 = gw.teeth;
-
-  GearPairModel model;
-  model.theta = request.theta;
-  model.theta_reduced = pair.reduce(request.theta);
-  model.pinion_centre = {0, 0};
-  model.wheel_centre = {a, 0};
-  model.pinion_base_radius = gp.base_radius;
-  model.wheel_base_radius = gw.base_radius;
-  for (const auto& w : pair.warnings()) model.warnings.push_back(w);
-  const double th = model.theta_reduced;
-
-  analytic::ToothProfileOptions po;
-  po.model = st.geometry == ProfileGeometry::generated ? analytic::ProfileModel::rack_generated
-                                                       : analytic::ProfileModel::idealised;
-  po.fillet_radius_coefficient = st.fillet_radius_coefficient;
-  std::unique_ptr<ToothProfile> tp_p, tp_w;
-  try {
-    tp_p = std::make_unique<ToothProfile>(gp, po);
-    tp_w = std::make_unique<ToothProfile>(gw, po);
-  } catch (const InputError& e) {
-    throw InputError(fmt::format("{}: {}", context, e.what()));
+    if (wear) {
+      wear_p_ = FlankWearProfile(&wear->pinion, tp_p_->involute_roll_min(), tp_p_->tip_roll(),
+                                 pair_.pinion().base_radius, wear_taper_length);
+      wear_w_ = FlankWearProfile(&wear->wheel, tp_w_->involute_roll_min(), tp_w_->tip_roll(),
+                                 pair_.wheel().base_radius, wear_taper_length);
+      worn_ = true;
+    }
+    const double a0 = params.pressure_angle;
+    t1_ = {gp().base_radius * std::cos(a0), -gp().base_radius * std::sin(a0)};
+    d_ = {std::sin(a0), std::cos(a0)};
+    involute_end_p_ = involute_end(*tp_p_, "pinion");
+    involute_end_w_ = involute_end(*tp_w_, "wheel");
   }
 
-  FlankWearProfile wear_p, wear_w;
-  if (request.wear) {
-    wear_p = FlankWearProfile(&request.wear->pinion, tp_p->involute_roll_min(), tp_p->tip_roll(),
-                              gp.base_radius, wear_taper_length);
-    wear_w = FlankWearProfile(&request.wear->wheel, tp_w->involute_roll_min(), tp_w->tip_roll(),
-                              gw.base_radius, wear_taper_length);
+  const analytic::GearPair& pair() const { return pair_; }
+  const GearGeometry& gp() const { return pair_.pinion(); }
+  const GearGeometry& gw() const { return pair_.wheel(); }
+  const ToothProfile& tp(int body) const { return body == 0 ? *tp_p_ : *tp_w_; }
+  const FlankWearProfile* wear(int body) const { return worn_ ? (body == 0 ? &wear_p_ : &wear_w_) : nullptr; }
+  const Point2& d() const { return d_; }
+  Point2 centre(int body) const { return body == 0 ? Point2{0, 0} : Point2{pair_.centre_distance(), 0}; }
+  double involute_end(int body) const { return body == 0 ? involute_end_p_ : involute_end_w_; }
+
+  // Tooth placement (derivation in the header): the local upper flank of pinion tooth j puts its
+  // roll xi_1 on the line of action at angle xi_1 - a0 - alpha2; the wheel's local frame is turned
+  // by pi, so its tooth j sits at pi + xi_2 - a0 - alpha2w (+ the wear closure turn).
+  double roll1(double th, int j) const { return pair_.lowest_contact_roll_pinion() + th + j * 2 * pi / gp().teeth; }
+  double conjugate_roll(int body, double roll) const {  // the other gear's roll at the same point of the path
+    const double rb = body == 0 ? gp().base_radius : gw().base_radius;
+    const double rb_other = body == 0 ? gw().base_radius : gp().base_radius;
+    return (pair_.centre_distance() * std::sin(params_.pressure_angle) - rb * roll) / rb_other;
+  }
+  double tooth_angle(int body, double th, int j, double turn = 0) const {
+    const double a0 = params_.pressure_angle;
+    if (body == 0) return roll1(th, j) - a0 - gp().alpha2;
+    return pi + conjugate_roll(0, roll1(th, j)) - a0 - gw().alpha2 + turn;
   }
 
-  // Line of action: T1 = r_b1 (cos a0, -sin a0), direction d = (sin a0, cos a0).
-  const Point2 t1 = {gp.base_radius * std::cos(a0), -gp.base_radius * std::sin(a0)};
-  const Point2 d = {std::sin(a0), std::cos(a0)};
+  // The pairs that can touch over the mesh cycle at reduced rotation th: the next to enter (-1),
+  // the entering (0), the leaving (1), with their kinematics (no gaps yet).
+  std::vector<ContactPair> contact_pairs(double th, std::vector<std::string>& warnings) const {
+    std::vector<ContactPair> out;
+    for (int j = -1; j <= 1; ++j) {
+      ContactPair cp;
+      cp.pair = j;
+      cp.kinematics = pair_.pair_contact(th, j);
+      cp.in_contact = cp.kinematics.in_contact;
+      const double s1 = gp().base_radius * cp.kinematics.roll_pinion;
+      cp.contact_point = {t1_[0] + s1 * d_[0], t1_[1] + s1 * d_[1]};
+      const double eps = 1e-12;
+      cp.on_flanks = cp.in_contact && cp.kinematics.roll_pinion >= tp_p_->involute_roll_min() - eps &&
+                     cp.kinematics.roll_pinion <= involute_end_p_ + eps &&
+                     cp.kinematics.roll_wheel >= tp_w_->involute_roll_min() - eps &&
+                     cp.kinematics.roll_wheel <= involute_end_w_ + eps;
+      cp.pinion_surface = fmt::format("pinion_flank_{}", j);
+      cp.wheel_surface = fmt::format("wheel_flank_{}", j);
+      if (cp.in_contact && !cp.on_flanks) {
+        // Below an involute start: the undercut; above an involute end: the tip edge round.
+        const bool above = cp.kinematics.roll_pinion > involute_end_p_ + eps || cp.kinematics.roll_wheel > involute_end_w_ + eps;
+        warnings.push_back(fmt::format(
+            "pair {}: kinematic contact at pinion roll {:.5f} / wheel roll {:.5f} lies off the "
+            "modelled involutes (pinion involute {:.5f}-{:.5f}, wheel {:.5f}-{:.5f}: {})", j,
+            cp.kinematics.roll_pinion, cp.kinematics.roll_wheel, tp_p_->involute_roll_min(), involute_end_p_,
+            tp_w_->involute_roll_min(), involute_end_w_, above ? "on a tip edge round" : "undercut"));
+      }
+      out.push_back(cp);
+    }
+    return out;
+  }
 
-  // Tooth placement (derivation in the header): the local upper flank of pinion tooth j puts
-  // its roll xi_1 on the line of action at angle xi_1 - a0 - alpha2; the wheel's local frame is
-  // turned by pi, so its tooth j sits at pi + xi_2 - a0 - alpha2w (+ the wear closure turn).
-  auto roll1 = [&](int j) { return pair.lowest_contact_roll_pinion() + th + j * 2 * pi / z1; };
-  auto roll2 = [&](int j) {
-    return (a * std::sin(a0) - gp.base_radius * roll1(j)) / gw.base_radius;
+  // Where the line X + t d crosses a (worn) drive flank: roll and t.
+  struct Hit {
+    double roll = 0, t = 0;
+    bool ok = false;
   };
-  auto pinion_angle = [&](int j) { return roll1(j) - a0 - gp.alpha2; };
-  auto wheel_angle = [&](int j, double turn) { return pi + roll2(j) - a0 - gw.alpha2 + turn; };
-  const FlankWearProfile* wp = request.wear ? &wear_p : nullptr;
-  const FlankWearProfile* ww = request.wear ? &wear_w : nullptr;
-
-  // Where the line X + t d crosses a (worn) drive flank: roll and t. The split vertices go
-  // there, so the measured gap is exact on the mesh too.
-  struct Hit { double roll = 0, t = 0; bool ok = false; };
-  auto hit = [&](const ToothProfile& tp, const FlankWearProfile* w, double angle, const Point2& centre,
-                 const Point2& x, double roll0) {
+  Hit hit(int body, double angle, const Point2& x, double roll0) const {
+    const ToothProfile& tp = this->tp(body);
+    const FlankWearProfile* w = wear(body);
+    const Point2 c = centre(body);
     auto f = [&](double xi) {
-      const Point2 q = place(worn_flank_point(tp, w, xi), angle, centre);
-      return (q[0] - x[0]) * d[1] - (q[1] - x[1]) * d[0];
+      const Point2 q = place(worn_flank_point(tp, w, xi), angle, c);
+      return (q[0] - x[0]) * d_[1] - (q[1] - x[1]) * d_[0];
     };
     Hit h;
     double lo = std::max(tp.involute_roll_min(), roll0 - 0.05);
@@ -520,122 +541,216 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
       ((f(lo) < 0) == (f(mid) < 0) ? lo : hi) = mid;
     }
     h.roll = 0.5 * (lo + hi);
-    const Point2 q = place(worn_flank_point(tp, w, h.roll), angle, centre);
-    h.t = (q[0] - x[0]) * d[0] + (q[1] - x[1]) * d[1];
-    h.ok = std::hypot(q[0] - centre[0], q[1] - centre[1]) <= tp.gear().tip_radius * (1 + 1e-12);
+    const Point2 q = place(worn_flank_point(tp, w, h.roll), angle, c);
+    h.t = (q[0] - x[0]) * d_[0] + (q[1] - x[1]) * d_[1];
+    h.ok = std::hypot(q[0] - c[0], q[1] - c[1]) <= tp.gear().tip_radius * (1 + 1e-12);
     return h;
-  };
+  }
 
-  // Where the healthy involutes end: at the tip circle, or below it where a tip edge round starts.
-  auto involute_end = [&](const analytic::ToothProfile& tp, const char* gear) {
-    if (!(st.tip_edge_radius > 0)) return tp.tip_roll();
-    return edge_round([&tp](double xi) { return tp.involute(xi); }, tp.tip_roll(), tp.involute_roll_min(),
-                      tp.gear().tip_radius, st.tip_edge_radius, fmt::format("{}: {}", context, gear))
-        .roll;
-  };
-  const double involute_end_p = involute_end(*tp_p, "pinion"), involute_end_w = involute_end(*tp_w, "wheel");
-  // Potential contact pairs: the next to enter (-1), the entering (0), the leaving (1).
-  for (int j = -1; j <= 1; ++j) {
-    ContactPair cp;
-    cp.pair = j;
-    cp.kinematics = pair.pair_contact(th, j);
-    cp.in_contact = cp.kinematics.in_contact;
-    const double s1 = gp.base_radius * cp.kinematics.roll_pinion;
-    cp.contact_point = {t1[0] + s1 * d[0], t1[1] + s1 * d[1]};
-    const double eps = 1e-12;
-    cp.on_flanks = cp.in_contact &&
-                   cp.kinematics.roll_pinion >= tp_p->involute_roll_min() - eps &&
-                   cp.kinematics.roll_pinion <= involute_end_p + eps &&
-                   cp.kinematics.roll_wheel >= tp_w->involute_roll_min() - eps &&
-                   cp.kinematics.roll_wheel <= involute_end_w + eps;
-    cp.pinion_surface = fmt::format("pinion_flank_{}", j);
-    cp.wheel_surface = fmt::format("wheel_flank_{}", j);
-    if (cp.in_contact && !cp.on_flanks) {
-      // Below an involute start: the undercut; above an involute end: the tip edge round.
-      const bool above = cp.kinematics.roll_pinion > involute_end_p + eps || cp.kinematics.roll_wheel > involute_end_w + eps;
-      model.warnings.push_back(fmt::format(
-          "pair {}: kinematic contact at pinion roll {:.5f} / wheel roll {:.5f} lies off the "
-          "modelled involutes (pinion involute {:.5f}-{:.5f}, wheel {:.5f}-{:.5f}: {})", j,
-          cp.kinematics.roll_pinion, cp.kinematics.roll_wheel, tp_p->involute_roll_min(), involute_end_p,
-          tp_w->involute_roll_min(), involute_end_w, above ? "on a tip edge round" : "undercut"));
+  // Worn flanks: the wheel turn that makes the in-contact pair with the smallest gap touch (secant
+  // on the turn; the gap is linear in it to first order, d gap / d turn = -r_b2). Sets each pair's
+  // wear_gap and returns the turn with the line-of-action hits at it.
+  double closure_turn(double th, std::vector<ContactPair>& pairs, std::vector<Hit>& hits_p,
+                      std::vector<Hit>& hits_w) const {
+    auto gaps = [&](double turn, std::vector<Hit>* hp, std::vector<Hit>* hw) {
+      double gmin = std::numeric_limits<double>::max();
+      for (const auto& cp : pairs) {
+        if (!cp.on_flanks) continue;
+        const Hit a1 = hit(0, tooth_angle(0, th, cp.pair), cp.contact_point, cp.kinematics.roll_pinion);
+        const Hit a2 = hit(1, tooth_angle(1, th, cp.pair, turn), cp.contact_point, cp.kinematics.roll_wheel);
+        if (!a1.ok || !a2.ok)
+          throw InputError(fmt::format("{}: pair {}: the line of action misses the worn drive flank "
+                                       "at the contact point", context_, cp.pair));
+        gmin = std::min(gmin, a2.t - a1.t);
+        if (hp) hp->push_back(a1), hw->push_back(a2);
+      }
+      return gmin == std::numeric_limits<double>::max() ? 0.0 : gmin;
+    };
+    double turn = 0;
+    if (worn_) {
+      double t0 = 0, g0 = gaps(t0, nullptr, nullptr);
+      double t1 = g0 / gw().base_radius, g1 = gaps(t1, nullptr, nullptr);
+      for (int it = 0; it < 20 && std::abs(g1) > 1e-13 && g1 != g0; ++it) {
+        const double tn = t1 - g1 * (t1 - t0) / (g1 - g0);
+        t0 = t1, g0 = g1, t1 = tn, g1 = gaps(t1, nullptr, nullptr);
+      }
+      turn = t1;
     }
-    model.pairs.push_back(cp);
-  }
-  // Worn flanks: turn the wheel back until the in-contact pair with the smallest gap touches
-  // (secant on the turn; the gap is linear in it to first order, d gap / d turn = -r_b2).
-  auto gaps = [&](double turn, std::vector<Hit>* hp, std::vector<Hit>* hw) {
-    double gmin = std::numeric_limits<double>::max();
-    for (const auto& cp : model.pairs) {
-      if (!cp.on_flanks) continue;
-      const Hit a1 = hit(*tp_p, wp, pinion_angle(cp.pair), model.pinion_centre, cp.contact_point,
-                         cp.kinematics.roll_pinion);
-      const Hit a2 = hit(*tp_w, ww, wheel_angle(cp.pair, turn), model.wheel_centre,
-                         cp.contact_point, cp.kinematics.roll_wheel);
-      if (!a1.ok || !a2.ok)
-        throw InputError(fmt::format("{}: pair {}: the line of action misses the worn drive flank "
-                                     "at the contact point", context, cp.pair));
-      gmin = std::min(gmin, a2.t - a1.t);
-      if (hp) hp->push_back(a1), hw->push_back(a2);
-    }
-    return gmin == std::numeric_limits<double>::max() ? 0.0 : gmin;
-  };
-  double turn = 0;
-  if (request.wear) {
-    double t0 = 0, g0 = gaps(t0, nullptr, nullptr);
-    double t1r = g0 / gw.base_radius, g1 = gaps(t1r, nullptr, nullptr);
-    for (int it = 0; it < 20 && std::abs(g1) > 1e-13 && g1 != g0; ++it) {
-      const double tn = t1r - g1 * (t1r - t0) / (g1 - g0);
-      t0 = t1r, g0 = g1, t1r = tn, g1 = gaps(t1r, nullptr, nullptr);
-    }
-    turn = t1r;
-  }
-  std::vector<Hit> hits_p, hits_w;
-  gaps(turn, &hits_p, &hits_w);
-  model.wear_closure = turn * gw.base_radius;
-  model.wheel_rotation = -th * static_cast<double>(z1) / z2 + turn;
-  {
+    hits_p.clear();
+    hits_w.clear();
+    gaps(turn, &hits_p, &hits_w);
     std::size_t k = 0;
-    for (auto& cp : model.pairs) {
+    for (auto& cp : pairs) {
       if (!cp.on_flanks) continue;
       cp.wear_gap = hits_w[k].t - hits_p[k].t;
       ++k;
     }
+    return turn;
   }
-  const int n_model = std::min({st.teeth_modelled, z1, z2});
-  const int lo = -((n_model - 1) / 2);
-  std::vector<int> fine;
-  for (int j = lo; j < lo + n_model; ++j) fine.push_back(j);
 
-  OutlineSpec sp, sw;
-  sp.name = "pinion";
-  sw.name = "wheel";
-  sp.profile = tp_p.get();
-  sw.profile = tp_w.get();
-  sp.centre = model.pinion_centre;
-  sw.centre = model.wheel_centre;
-  sp.bore_radius = params.bore_radius_pinion;
-  sw.bore_radius = params.bore_radius_wheel;
-  const int lp = -((z1 - 1) / 2), lw = -((z2 - 1) / 2);
-  for (int j = lp; j < lp + z1; ++j) sp.teeth.push_back({pinion_angle(j), j});
-  for (int j = lw + z2 - 1; j >= lw; --j) sw.teeth.push_back({wheel_angle(j, turn), j});
-  for (OutlineSpec* s : {&sp, &sw}) {
-    s->fine_labels = fine;
-    s->far_teeth = st.far_teeth;
-    s->surface_labels = {-1, 0, 1};
+  // Outline of one gear with its teeth at reduced rotation th (wheel turned by `turn`).
+  OutlineSpec outline_spec(int body, double th, double turn, bool worn_geometry) const {
+    OutlineSpec s;
+    s.name = body == 0 ? "pinion" : "wheel";
+    s.profile = &tp(body);
+    s.centre = centre(body);
+    s.bore_radius = body == 0 ? params_.bore_radius_pinion : params_.bore_radius_wheel;
+    const int z = body == 0 ? gp().teeth : gw().teeth, lo = -((z - 1) / 2);
+    if (body == 0)
+      for (int j = lo; j < lo + z; ++j) s.teeth.push_back({tooth_angle(0, th, j), j});
+    else
+      for (int j = lo + z - 1; j >= lo; --j) s.teeth.push_back({tooth_angle(1, th, j, turn), j});
+    const int n_model = std::min({st_.teeth_modelled, gp().teeth, gw().teeth});
+    for (int j = -((n_model - 1) / 2); j < -((n_model - 1) / 2) + n_model; ++j) s.fine_labels.push_back(j);
+    s.far_teeth = st_.far_teeth;
+    s.surface_labels = {-1, 0, 1};
     // Spline samples every 0.09 mm (m = 4.5 mm) on every tooth: with 1.1 mm on the coarse teeth
     // the spline strayed 30 um from the fillet, and putting boundary nodes back on the exact
     // curve then inverted level-5 quad8 elements next to the fine teeth.
-    s->spacing_fine = 0.02 * params.module;
-    s->spacing_coarse = 0.02 * params.module;
-    s->tip_edge_radius = st.tip_edge_radius;
-    s->end_corner_refine = st.off_flank_corner_refinement;
+    s.spacing_fine = 0.02 * params_.module;
+    s.spacing_coarse = 0.02 * params_.module;
+    s.tip_edge_radius = st_.tip_edge_radius;
+    s.end_corner_refine = st_.off_flank_corner_refinement;
+    s.wear = worn_geometry ? wear(body) : nullptr;
+    return s;
+  }
+
+  SizeField size_field() const {
+    const double scale = std::pow(level_ratio, -st_.level) * params_.module;
+    SizeField sf;
+    sf.h_contact = h_contact0 * scale * st_.contact_size_factor;
+    sf.h_fine = h_fine0 * scale;
+    sf.h_far = h_far0 * scale;
+    sf.contact_dist_min = contact_dist_min * params_.module;
+    sf.contact_dist_max = contact_dist_max * params_.module;
+    sf.fine_dist_max = fine_dist_max * params_.module;
+    sf.h_corner = sf.h_contact * st_.corner_size_factor;
+    sf.corner_dist = corner_dist * params_.module;
+    // Every round gets the corner size, also on the teeth without contact (they must not differ
+    // from the loaded ones in anything but load); without corner refinement, the contact size.
+    sf.h_round = st_.tip_edge_radius > 0 ? (sf.h_corner > 0 ? sf.h_corner : sf.h_contact) : 0;
+    return sf;
+  }
+
+ private:
+  static analytic::GearPair make_pair(const analytic::GearPairParameters& params, const std::string& context) {
+    try {
+      return analytic::GearPair(params);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", context, e.what()));
+    }
+  }
+  // Where the healthy involutes end: at the tip circle, or below it where a tip edge round starts.
+  double involute_end(const ToothProfile& tp, const char* gear) const {
+    if (!(st_.tip_edge_radius > 0)) return tp.tip_roll();
+    return edge_round([&tp](double xi) { return tp.involute(xi); }, tp.tip_roll(), tp.involute_roll_min(),
+                      tp.gear().tip_radius, st_.tip_edge_radius, fmt::format("{}: {}", context_, gear))
+        .roll;
+  }
+
+  analytic::GearPairParameters params_;
+  MeshSettings st_;
+  std::string context_;
+  analytic::GearPair pair_;
+  std::unique_ptr<ToothProfile> tp_p_, tp_w_;
+  FlankWearProfile wear_p_, wear_w_;
+  bool worn_ = false;
+  Point2 t1_{}, d_{};
+  double involute_end_p_ = 0, involute_end_w_ = 0;
+};
+
+void check_request(const MeshSettings& st, const std::string& context) {
+  if (st.level < 0 || st.level > 12)
+    throw InputError(fmt::format("{}: mesh level {} outside [0, 12]", context, st.level));
+  if (st.teeth_modelled < 3)
+    throw InputError(fmt::format("{}: teeth_modelled {} < 3 (the entering, the leaving and the "
+                                 "next pair must be modelled)", context, st.teeth_modelled));
+}
+
+// Puts both gears' meshes into one model (wheel ids after the pinion's), its surfaces and sets.
+void join(Mesh& m, const GearMesh& mp, const GearMesh& mw) {
+  m.nodes = mp.nodes;
+  m.nodes.insert(m.nodes.end(), mw.nodes.begin(), mw.nodes.end());
+  const int node_off = static_cast<int>(mp.nodes.size());
+  const int elem_off = static_cast<int>(mp.elements.size());
+  m.elements = mp.elements;
+  for (Element e : mw.elements) {
+    for (int k = 0; k < node_count(e.type); ++k) e.nodes[k] += node_off;
+    m.elements.push_back(e);
+  }
+  for (int i = 1; i <= elem_off; ++i) m.element_sets["pinion"].push_back(i);
+  for (int i = elem_off + 1; i <= static_cast<int>(m.elements.size()); ++i) m.element_sets["wheel"].push_back(i);
+  m.node_sets["pinion_bore"] = mp.bore_nodes;
+  for (int n : mw.bore_nodes) m.node_sets["wheel_bore"].push_back(n + node_off);
+  m.surfaces = mp.surfaces;
+  for (const auto& [name, faces] : mw.surfaces)
+    for (Face f : faces) m.surfaces[name].push_back({f.element + elem_off, f.face});
+}
+
+// Mesh gaps of the pairs along the line of action (ray cast on the element edges), the surface
+// gap of pairs in contact off the involutes, and the element checks.
+void measure(GearPairModel& model, const Point2& d, const std::string& context) {
+  Mesh& m = model.mesh;
+  for (auto& cp : model.pairs) {
+    if (!m.surfaces.count(cp.pinion_surface) || !m.surfaces.count(cp.wheel_surface))
+      throw ToolError(fmt::format("{}: contact surface {} or {} came back empty from Gmsh", context,
+                                  cp.pinion_surface, cp.wheel_surface));
+    cp.gap = std::numeric_limits<double>::quiet_NaN();
+    if (cp.in_contact && !cp.on_flanks) cp.surface_gap = surface_gap(m, cp.pair);
+    if (!cp.on_flanks) continue;
+    const double tp = ray_cast(m, m.surfaces[cp.pinion_surface], cp.contact_point, d);
+    const double tw = ray_cast(m, m.surfaces[cp.wheel_surface], cp.contact_point, d);
+    cp.gap = tw - tp;
+  }
+}
+
+void check_quality(const MeshQuality& q, const std::string& context) {
+  if (!(q.min_signed_area > 0))
+    throw ToolError(fmt::format("{}: Gmsh produced a degenerate element (signed area {:.3g} m^2)", context,
+                                q.min_signed_area));
+  if (!(q.min_jacobian_ratio > 0))
+    throw ToolError(fmt::format("{}: the mesh has an inverted (curved) element: min det J ratio {:.3g}", context,
+                                q.min_jacobian_ratio));
+}
+
+}  // namespace
+
+GearPairModel build_gear_pair_mesh(const Case& c, const MeshRequest& request) {
+  return build_gear_pair_mesh(c.gear, request, c.name);
+}
+
+GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
+                                   const MeshRequest& request, const std::string& case_name) {
+  const std::string context = fmt::format("case {}, theta {:.9g} rad", case_name, request.theta);
+  const MeshSettings& st = request.settings;
+  if (!std::isfinite(request.theta))
+    throw InputError(fmt::format("{}: theta must be finite", context));
+  check_request(st, context);
+  const PairLayout layout(params, st, request.wear, context);
+  const analytic::GearPair& pair = layout.pair();
+
+  GearPairModel model;
+  model.theta = request.theta;
+  model.theta_reduced = pair.reduce(request.theta);
+  model.pinion_centre = layout.centre(0);
+  model.wheel_centre = layout.centre(1);
+  model.pinion_base_radius = layout.gp().base_radius;
+  model.wheel_base_radius = layout.gw().base_radius;
+  for (const auto& w : pair.warnings()) model.warnings.push_back(w);
+  const double th = model.theta_reduced;
+  model.pairs = layout.contact_pairs(th, model.warnings);
+  std::vector<PairLayout::Hit> hits_p, hits_w;
+  const double turn = layout.closure_turn(th, model.pairs, hits_p, hits_w);
+  model.wear_closure = turn * layout.gw().base_radius;
+  model.wheel_rotation = -th * static_cast<double>(layout.gp().teeth) / layout.gw().teeth + turn;
+  model.body_rotation = {th, model.wheel_rotation};
+
+  OutlineSpec sp = layout.outline_spec(0, th, turn, true), sw = layout.outline_spec(1, th, turn, true);
+  for (OutlineSpec* s : {&sp, &sw})
     if (st.refine_off_flank_contact)
       for (const auto& cp : model.pairs)
         if (cp.in_contact && !cp.on_flanks) s->end_refine_labels.push_back(cp.pair);
-  }
-  sp.wear = wp;
-  sw.wear = ww;
-  {
+  {  // The split vertices: both flanks carry a node where the line of action crosses them.
     std::size_t k = 0;
     for (const auto& cp : model.pairs) {
       if (!cp.on_flanks) continue;
@@ -665,62 +780,183 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
   check_outline(op, context);
   check_outline(ow, context);
 
-  const double scale = std::pow(level_ratio, -st.level) * params.module;
-  SizeField sf;
-  sf.h_contact = h_contact0 * scale * st.contact_size_factor;
-  sf.h_fine = h_fine0 * scale;
-  sf.h_far = h_far0 * scale;
-  sf.contact_dist_min = contact_dist_min * params.module;
-  sf.contact_dist_max = contact_dist_max * params.module;
-  sf.fine_dist_max = fine_dist_max * params.module;
-  sf.h_corner = sf.h_contact * st.corner_size_factor;
-  sf.corner_dist = corner_dist * params.module;
-  // Every round gets the corner size, also on the teeth without contact (they must not differ
-  // from the loaded ones in anything but load); without corner refinement, the contact size.
-  sf.h_round = st.tip_edge_radius > 0 ? (sf.h_corner > 0 ? sf.h_corner : sf.h_contact) : 0;
-  const MesherResult mr = mesh_outlines({&op, &ow}, sf, st.element, context, request.timeout_seconds);
+  const MesherResult mr = mesh_outlines({&op, &ow}, layout.size_field(), st.element, context, request.timeout_seconds);
   model.mesh_seconds = mr.seconds;
   for (const auto& w : mr.warnings) model.warnings.push_back(w);
-
-  const GearMesh mp = assemble(mr.gears[0], op, 0, context);
-  const GearMesh mw = assemble(mr.gears[1], ow, 1, context);
-  Mesh& m = model.mesh;
-  m.nodes = mp.nodes;
-  m.nodes.insert(m.nodes.end(), mw.nodes.begin(), mw.nodes.end());
-  const int node_off = static_cast<int>(mp.nodes.size());
-  const int elem_off = static_cast<int>(mp.elements.size());
-  m.elements = mp.elements;
-  for (Element e : mw.elements) {
-    for (int k = 0; k < node_count(e.type); ++k) e.nodes[k] += node_off;
-    m.elements.push_back(e);
-  }
-  for (int i = 1; i <= elem_off; ++i) m.element_sets["pinion"].push_back(i);
-  for (int i = elem_off + 1; i <= static_cast<int>(m.elements.size()); ++i)
-    m.element_sets["wheel"].push_back(i);
-  m.node_sets["pinion_bore"] = mp.bore_nodes;
-  for (int n : mw.bore_nodes) m.node_sets["wheel_bore"].push_back(n + node_off);
-  m.surfaces = mp.surfaces;
-  for (const auto& [name, faces] : mw.surfaces)
-    for (Face f : faces) m.surfaces[name].push_back({f.element + elem_off, f.face});
-  for (auto& cp : model.pairs) {
-    if (!m.surfaces.count(cp.pinion_surface) || !m.surfaces.count(cp.wheel_surface))
-      throw ToolError(fmt::format("{}: contact surface {} or {} came back empty from Gmsh", context,
-                                  cp.pinion_surface, cp.wheel_surface));
-    cp.gap = std::numeric_limits<double>::quiet_NaN();
-    if (cp.in_contact && !cp.on_flanks) cp.surface_gap = surface_gap(m, cp.pair);
-    if (!cp.on_flanks) continue;
-    const double tp = ray_cast(m, m.surfaces[cp.pinion_surface], cp.contact_point, d);
-    const double tw = ray_cast(m, m.surfaces[cp.wheel_surface], cp.contact_point, d);
-    cp.gap = tw - tp;
-  }
-  model.quality = mesh_quality(m);
-  if (!(model.quality.min_signed_area > 0))
-    throw ToolError(fmt::format("{}: Gmsh produced a degenerate element (signed area {:.3g} m^2)",
-                                context, model.quality.min_signed_area));
-  if (!(model.quality.min_jacobian_ratio > 0))
-    throw ToolError(fmt::format("{}: the mesh has an inverted (curved) element: min det J ratio "
-                                "{:.3g}", context, model.quality.min_jacobian_ratio));
+  join(model.mesh, assemble(mr.gears[0], op, 0, context), assemble(mr.gears[1], ow, 1, context));
+  measure(model, layout.d(), context);
+  model.quality = mesh_quality(model.mesh);
+  check_quality(model.quality, context);
   return model;
+}
+
+GearBodies build_gear_bodies(const analytic::GearPairParameters& params, const BodyMeshRequest& request,
+                             const std::string& case_name) {
+  const std::string context = fmt::format("case {}, gear bodies", case_name);
+  const MeshSettings& st = request.settings;
+  check_request(st, context);
+  const PairLayout layout(params, st, request.wear, context);
+  const analytic::GearPair& pair = layout.pair();
+  GearBodies g;
+  g.params = params;
+  g.settings = st;
+  g.worn_geometry = request.wear != nullptr;
+  for (const auto& w : pair.warnings()) g.warnings.push_back(w);
+  std::array<GearOutline, 2> outline;
+  for (int b = 0; b < 2; ++b) {
+    OutlineSpec s = layout.outline_spec(b, 0.0, 0.0, true);
+    s.refine_surface_flanks = true;
+    // An involute starting above the lowest point of contact (the undercut lip) carries load
+    // through its end at some rotation: its ends are refined as where that happens in place.
+    const double lowest = b == 0 ? pair.lowest_contact_roll_pinion() : pair.lowest_contact_roll_wheel();
+    const bool lip = layout.tp(b).involute_roll_min() > lowest + 1e-12;
+    if (st.refine_off_flank_contact && lip) s.end_refine_labels = s.surface_labels;
+    try {
+      outline[b] = build_outline(s);
+    } catch (const InputError& e) {
+      throw InputError(fmt::format("{}: {}", context, e.what()));
+    }
+    // Where the other gear's corners pass this gear's drive flanks: its tip corner at this gear's
+    // lowest point of contact (load-extended contact bears there beside the zone switches), and an
+    // undercut lip of the other gear at the conjugate roll.
+    if (st.corner_size_factor > 0) {
+      const int other = 1 - b;
+      const double lowest_other =
+          other == 0 ? pair.lowest_contact_roll_pinion() : pair.lowest_contact_roll_wheel();
+      std::vector<double> rolls = {lowest};
+      if (st.refine_off_flank_contact && st.off_flank_corner_refinement &&
+          layout.tp(other).involute_roll_min() > lowest_other + 1e-12)
+        rolls.push_back(layout.conjugate_roll(other, layout.tp(other).involute_roll_min()));
+      for (int j : s.surface_labels)
+        for (double xi : rolls) {
+          const double x = std::clamp(xi, layout.tp(b).involute_roll_min(), layout.tp(b).tip_roll());
+          outline[b].corner_points.push_back(
+              place(worn_flank_point(layout.tp(b), s.wear, x), layout.tooth_angle(b, 0.0, j), layout.centre(b)));
+        }
+    }
+    check_outline(outline[b], context);
+  }
+  // The gears are independent models: each meshed in a child of its own, both at once.
+  MesherResult mr[2];
+  std::exception_ptr failed;
+  std::thread wheel([&] {
+    try {
+      mr[1] = mesh_outlines({&outline[1]}, layout.size_field(), st.element, context + ", wheel",
+                            request.timeout_seconds, 0, false);
+    } catch (...) {
+      failed = std::current_exception();
+    }
+  });
+  try {
+    mr[0] = mesh_outlines({&outline[0]}, layout.size_field(), st.element, context + ", pinion",
+                          request.timeout_seconds, 0, false);
+  } catch (...) {
+    wheel.join();
+    throw;
+  }
+  wheel.join();
+  if (failed) std::rethrow_exception(failed);
+  g.mesh_seconds = std::max(mr[0].seconds, mr[1].seconds);
+  for (int b = 0; b < 2; ++b)
+    for (const auto& w : mr[b].warnings) g.warnings.push_back(w);
+  for (int b = 0; b < 2; ++b) {
+    const GearMesh gm = assemble(mr[b].gears[0], outline[b], b, context);
+    Mesh& m = g.body[b];
+    m.nodes = gm.nodes;
+    m.elements = gm.elements;
+    m.surfaces = gm.surfaces;
+    const std::string name = b == 0 ? "pinion" : "wheel";
+    for (int i = 1; i <= static_cast<int>(m.elements.size()); ++i) m.element_sets[name].push_back(i);
+    m.node_sets[name + "_bore"] = gm.bore_nodes;
+    g.quality[b] = mesh_quality(m);
+    check_quality(g.quality[b], fmt::format("{}, {}", context, name));
+  }
+  return g;
+}
+
+namespace {
+Node turned(const Node& n, double angle, const Point2& centre) {
+  const double c = std::cos(angle), s = std::sin(angle), x = n.x - centre[0], y = n.y - centre[1];
+  return {centre[0] + c * x - s * y, centre[1] + s * x + c * y};
+}
+}  // namespace
+
+GearPairModel place_gear_bodies(const GearBodies& bodies, double theta, const analytic::WearState* wear,
+                                const std::string& case_name) {
+  const std::string context = fmt::format("case {}, theta {:.9g} rad", case_name, theta);
+  if (!std::isfinite(theta)) throw InputError(fmt::format("{}: theta must be finite", context));
+  if (bodies.worn_geometry && !wear)
+    throw InputError(fmt::format("{}: worn gear bodies placed without their wear state", context));
+  const PairLayout layout(bodies.params, bodies.settings, wear, context);
+  const analytic::GearPair& pair = layout.pair();
+  GearPairModel model;
+  model.theta = theta;
+  model.theta_reduced = pair.reduce(theta);
+  model.pinion_centre = layout.centre(0);
+  model.wheel_centre = layout.centre(1);
+  model.pinion_base_radius = layout.gp().base_radius;
+  model.wheel_base_radius = layout.gw().base_radius;
+  model.warnings = bodies.warnings;
+  const double th = model.theta_reduced;
+  model.pairs = layout.contact_pairs(th, model.warnings);
+  std::vector<PairLayout::Hit> hits_p, hits_w;
+  const double turn = layout.closure_turn(th, model.pairs, hits_p, hits_w);
+  model.wear_closure = turn * layout.gw().base_radius;
+  model.wheel_rotation = -th * static_cast<double>(layout.gp().teeth) / layout.gw().teeth + turn;
+  model.body_rotation = {th, model.wheel_rotation};
+  GearMesh gm[2];
+  for (int b = 0; b < 2; ++b) {
+    const Mesh& m = bodies.body[b];
+    gm[b].elements = m.elements;
+    gm[b].surfaces = m.surfaces;
+    gm[b].bore_nodes = m.node_sets.at(b == 0 ? "pinion_bore" : "wheel_bore");
+    gm[b].nodes.reserve(m.nodes.size());
+    for (const Node& n : m.nodes) gm[b].nodes.push_back(turned(n, model.body_rotation[b], layout.centre(b)));
+  }
+  join(model.mesh, gm[0], gm[1]);
+  measure(model, layout.d(), context);
+  // Element quality does not change under a rigid rotation: both bodies' figures, combined.
+  const MeshQuality &q0 = bodies.quality[0], &q1 = bodies.quality[1];
+  MeshQuality& q = model.quality;
+  q.elements = q0.elements + q1.elements, q.nodes = q0.nodes + q1.nodes;
+  q.tri = q0.tri + q1.tri, q.quad = q0.quad + q1.quad;
+  q.min_scaled_jacobian = std::min(q0.min_scaled_jacobian, q1.min_scaled_jacobian);
+  q.max_aspect_ratio = std::max(q0.max_aspect_ratio, q1.max_aspect_ratio);
+  q.min_signed_area = std::min(q0.min_signed_area, q1.min_signed_area);
+  q.min_jacobian_ratio = std::min(q0.min_jacobian_ratio, q1.min_jacobian_ratio);
+  return model;
+}
+
+struct FlankWearDepth::Gear {
+  std::unique_ptr<ToothProfile> tp;
+  FlankWearProfile wear;
+  double base_radius = 0;
+};
+
+FlankWearDepth::FlankWearDepth(const analytic::GearPairParameters& params, const MeshSettings& st,
+                               const analytic::WearState& wear) {
+  const PairLayout layout(params, st, &wear, "wear depth");
+  for (int b = 0; b < 2; ++b) {
+    gear_[b] = std::make_unique<Gear>();
+    const GearGeometry& g = b == 0 ? layout.gp() : layout.gw();
+    gear_[b]->tp = std::make_unique<ToothProfile>(layout.tp(b));
+    gear_[b]->base_radius = g.base_radius;
+    gear_[b]->wear = FlankWearProfile(b == 0 ? &wear.pinion : &wear.wheel, layout.tp(b).involute_roll_min(),
+                                      layout.tp(b).tip_roll(), g.base_radius, wear_taper_length);
+  }
+}
+FlankWearDepth::~FlankWearDepth() = default;
+
+double FlankWearDepth::at_roll(int body, double roll) const {
+  const Gear& g = *gear_.at(body);
+  if (roll < g.tp->involute_roll_min()) return 0;
+  return g.wear.depth(std::min(roll, g.tp->tip_roll()));
+}
+
+double FlankWearDepth::at_radius(int body, double radius) const {
+  const Gear& g = *gear_.at(body);
+  if (radius <= g.base_radius) return 0;
+  return at_roll(body, std::sqrt(radius * radius / (g.base_radius * g.base_radius) - 1));
 }
 
 }  // namespace gearval::meshing

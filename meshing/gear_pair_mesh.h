@@ -27,6 +27,7 @@
 // quad-dominant: a few tri3/tri6 elements may remain (check Element::type per element).
 #pragma once
 #include <array>
+#include <memory>
 #include <limits>
 #include <string>
 #include <vector>
@@ -95,6 +96,9 @@ struct GearPairModel {
                               // wear_closure / r_b2 for worn flanks
   double wear_closure = 0;    // smallest wear gap of the in-contact pairs, closed by that
                               // extra wheel rotation [m]
+  // Rigid rotation of each body about its centre relative to its gear body mesh (GearBodies):
+  // theta_reduced and wheel_rotation [rad].
+  std::array<double, 2> body_rotation{};
   std::vector<ContactPair> pairs;  // increasing pinion roll (entering side first)
   double pinion_base_radius = 0, wheel_base_radius = 0;  // r_b1, r_b2 [m] (lever arms)
   MeshQuality quality;
@@ -112,5 +116,51 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& gear,
                                    const MeshRequest& request, const std::string& case_name);
 
 MeshQuality mesh_quality(const Mesh& mesh);
+
+// Both gears meshed once, each alone, with its teeth where they stand at pinion rotation 0 (no
+// wear closure): every drive flank that carries a contact surface (teeth -1, 0, 1) is meshed at
+// the contact size over its whole length, its tip corners at the corner size, and so is the flank
+// where the other gear's tip corner (and undercut lip) passes. A position is the same mesh turned
+// rigidly (place_gear_bodies), so a gear's stiffness is assembled and condensed once.
+struct BodyMeshRequest {
+  const analytic::WearState* wear = nullptr;  // meshed worn flanks (fem.wear_representation = geometry)
+  MeshSettings settings;
+  double timeout_seconds = 600;
+};
+struct GearBodies {
+  analytic::GearPairParameters params;
+  MeshSettings settings;
+  bool worn_geometry = false;       // flanks meshed worn
+  std::array<Mesh, 2> body;         // pinion, wheel; each with ids of its own, Element::body 0 / 1,
+                                    // node set "<gear>_bore", surfaces as in GearPairModel::mesh
+  std::array<MeshQuality, 2> quality;
+  double mesh_seconds = 0;          // metadata
+  std::vector<std::string> warnings;
+};
+GearBodies build_gear_bodies(const analytic::GearPairParameters& gear, const BodyMeshRequest& request,
+                             const std::string& case_name);
+
+// The pair at pinion rotation theta from the bodies: pinion turned by theta_reduced, wheel by its
+// conjugate rotation plus the closure of `wear` (the worn flanks whose smallest gap along the line
+// of action is closed; for healthy-meshed bodies the wear enters the contact as a separation).
+// Gaps and surfaces as build_gear_pair_mesh gives them; wheel ids follow the pinion's.
+GearPairModel place_gear_bodies(const GearBodies& bodies, double theta, const analytic::WearState* wear,
+                                const std::string& case_name);
+
+// Wear depth of each gear's drive flank, along its normal, at a point `radius` from the gear
+// centre [m]: the tapered depth the worn outline is built from (FlankWearProfile), at the roll of
+// the healthy involute through that radius; 0 below the involute start.
+class FlankWearDepth {
+ public:
+  FlankWearDepth(const analytic::GearPairParameters& gear, const MeshSettings& settings,
+                 const analytic::WearState& wear);
+  ~FlankWearDepth();
+  double at_radius(int body, double radius) const;
+  double at_roll(int body, double roll) const;
+
+ private:
+  struct Gear;
+  std::array<std::unique_ptr<Gear>, 2> gear_;
+};
 
 }  // namespace gearval::meshing

@@ -83,9 +83,10 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
   const std::vector<int> curve_tags = build_geometry(o, refine_tags);
   gmsh::model::geo::synchronize();
 
-  std::vector<double> fine_curves, round_curves;
+  std::vector<double> fine_curves, round_curves, contact_curves;
   for (std::size_t i = 0; i < o.curves.size(); ++i) {
     if (o.curves[i].fine) fine_curves.push_back(curve_tags[i]);
+    if (o.curves[i].contact_refine) contact_curves.push_back(curve_tags[i]);
     if (o.curves[i].edge_round) round_curves.push_back(curve_tags[i]);
   }
   namespace field = gmsh::model::mesh::field;
@@ -116,6 +117,9 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
     field::setNumbers(d, "PointsList", std::vector<double>(refine_tags.begin(), refine_tags.end()));
     fields.push_back(threshold(d, s.h_contact, s.h_far, s.contact_dist_min, s.contact_dist_max, false));
   }
+  if (!contact_curves.empty())  // the same grading about a whole flank as about a contact point
+    fields.push_back(threshold(curve_distance(contact_curves, 400), s.h_contact, s.h_far, s.contact_dist_min,
+                               s.contact_dist_max, false));
   if (s.h_round > 0 && !round_curves.empty())  // h_fine beyond corner_dist: only near the rounds
     fields.push_back(threshold(curve_distance(round_curves, 20), s.h_round, s.h_fine, 0.0, s.corner_dist, true));
   if (s.h_corner > 0 && !corners.empty()) {
@@ -178,7 +182,7 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
 }
 
 [[noreturn]] void child_main(int data_fd, const std::vector<const GearOutline*>& outlines,
-                             const SizeField& sizes, ElementType type, int algorithm) {
+                             const SizeField& sizes, ElementType type, int algorithm, bool shared_corners) {
   FILE* out = fdopen(data_fd, "w");
   if (!out) _exit(5);
   auto fail = [out](const std::string& msg) {
@@ -218,7 +222,7 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
     for (std::size_t g = 0; g < outlines.size(); ++g) {
       gmsh::model::add(outlines[g]->name);
       std::fprintf(out, "GEAR %zu\n", g);
-      write_gear(out, *outlines[g], sizes, corners);
+      write_gear(out, *outlines[g], sizes, shared_corners ? corners : outlines[g]->corner_points);
       gmsh::model::remove();
     }
     gmsh::finalize();
@@ -309,7 +313,7 @@ MesherResult parse(const std::string& data, std::size_t gears, const std::string
 
 MesherResult mesh_outlines(const std::vector<const GearOutline*>& outlines, const SizeField& sizes,
                            ElementType type, const std::string& context, double timeout_seconds,
-                           int algorithm) {
+                           int algorithm, bool shared_corners) {
   int data[2], log[2];
   if (pipe(data) != 0 || pipe(log) != 0)
     throw ToolError(fmt::format("{}: cannot create pipes for the Gmsh child: {}", context,
@@ -326,7 +330,7 @@ MesherResult mesh_outlines(const std::vector<const GearOutline*>& outlines, cons
     dup2(log[1], STDOUT_FILENO);
     dup2(log[1], STDERR_FILENO);
     close(log[1]);
-    child_main(data[1], outlines, sizes, type, algorithm);
+    child_main(data[1], outlines, sizes, type, algorithm, shared_corners);
   }
   close(data[1]);
   close(log[1]);

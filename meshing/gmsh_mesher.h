@@ -51,8 +51,11 @@ struct MesherResult {
 // prefixes every error. Throws ToolError on a Gmsh error, crash, timeout or garbled output.
 // algorithm: Gmsh's Mesh.Algorithm, 0 = the default choice (5 for quads, 6 for triangles);
 // tests pass 8, which segfaults in Gmsh 4.8.4, to exercise the crash path.
+// shared_corners: every outline is refined at the corner_points of all outlines (a pair meshed in
+// place, where one gear's corner bears on the other's flank); false: at its own only (a gear meshed
+// alone, whose corner_points already hold where the other gear's corners pass).
 MesherResult mesh_outlines(const std::vector<const GearOutline*>& outlines, const SizeField& sizes,
                            ElementType type, const std::string& context, double timeout_seconds,
-                           int algorithm = 0);
+                           int algorithm = 0, bool shared_corners = true);
 
 }  // namespace gearval::meshing

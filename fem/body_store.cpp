@@ -1,0 +1,351 @@
+#include "fem/body_store.h"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <future>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <cstring>
+
+#include "fem/ccx_runner.h"
+#include "harness/case_file.h"
+#include "util/atomic_file.h"
+#include "util/binary_image.h"
+#include "util/error.h"
+#include "util/hash.h"
+#include "util/subprocess.h"
+
+namespace gearval::fem {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr char magic[] = "gearval condensed pair 1\n";
+
+std::string number(double x) { return fmt::format("{:.17g}", x); }
+
+// The first line of `ccx -v` naming its version (part of the key: another ccx, another matrix).
+std::string ccx_version() {
+  static const std::string v = [] {
+    std::string out = "unknown";
+    try {
+      const fs::path tmp = fs::temp_directory_path() / fmt::format("gearval_ccx_version_{}.txt", ::getpid());
+      ProcessSpec spec;
+      spec.argv = {ccx_executable(), "-v"};
+      spec.stdout_path = tmp;
+      spec.timeout_s = 30;
+      run_process(spec);
+      std::istringstream in(read_file(tmp));
+      std::string line;
+      while (std::getline(in, line))
+        if (line.find("Version") != std::string::npos) {
+          out = line;
+          break;
+        }
+      std::error_code ec;
+      fs::remove(tmp, ec);
+    } catch (const std::exception&) {
+    }
+    return out;
+  }();
+  return v;
+}
+
+void put_mesh(std::string& out, const meshing::Mesh& m) {
+  binary::put_array(out, m.nodes.data(), m.nodes.size());
+  binary::put_array(out, m.elements.data(), m.elements.size());
+  for (const auto* sets : {&m.node_sets, &m.element_sets}) {
+    binary::put(out, static_cast<std::uint64_t>(sets->size()));
+    for (const auto& [name, ids] : *sets) binary::put_string(out, name), binary::put_array(out, ids.data(), ids.size());
+  }
+  binary::put(out, static_cast<std::uint64_t>(m.surfaces.size()));
+  for (const auto& [name, faces] : m.surfaces)
+    binary::put_string(out, name), binary::put_array(out, faces.data(), faces.size());
+}
+
+meshing::Mesh get_mesh(binary::Reader& r) {
+  meshing::Mesh m;
+  m.nodes = r.get_array<meshing::Node>();
+  m.elements = r.get_array<meshing::Element>();
+  for (auto* sets : {&m.node_sets, &m.element_sets}) {
+    const auto n = r.get<std::uint64_t>();
+    for (std::uint64_t i = 0; i < n; ++i) {
+      std::string name = r.get_string();
+      (*sets)[name] = r.get_array<int>();
+    }
+  }
+  const auto n = r.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < n; ++i) {
+    std::string name = r.get_string();
+    m.surfaces[name] = r.get_array<meshing::Face>();
+  }
+  return m;
+}
+
+std::string image(const CondensedGears& p) {
+  std::string out = magic;
+  binary::put_string(out, p.key);
+  binary::put(out, static_cast<std::uint8_t>(p.mesh.worn_geometry));
+  for (int b = 0; b < 2; ++b) {
+    put_mesh(out, p.mesh.body[b]);
+    binary::put(out, p.mesh.quality[b]);
+    append_condensed_body(out, p.body[b]);
+  }
+  binary::put(out, static_cast<std::uint64_t>(p.mesh.warnings.size()));
+  for (const auto& w : p.mesh.warnings) binary::put_string(out, w);
+  binary::put(out, p.mesh.mesh_seconds);
+  binary::put(out, p.wall_s);
+  const std::string sum = sha256_hex(out);
+  out += sum;
+  return out;
+}
+
+// Reads a stored image; InputError if it is truncated, corrupt or of another key.
+CondensedGears from_image(const std::string& in, const std::string& key, const std::string& where) {
+  if (in.size() < sizeof magic - 1 + 64 || in.compare(0, sizeof magic - 1, magic) != 0)
+    throw InputError(where + ": not a condensed-pair image of this gearval");
+  const std::string body = in.substr(0, in.size() - 64);
+  if (sha256_hex(body) != in.substr(in.size() - 64)) throw InputError(where + ": checksum mismatch (truncated or corrupt)");
+  std::size_t pos = sizeof magic - 1;
+  binary::Reader r(body, pos, where);
+  CondensedGears p;
+  p.key = r.get_string();
+  if (p.key != key) throw InputError(where + ": holds another key");
+  p.mesh.worn_geometry = r.get<std::uint8_t>() != 0;
+  for (int b = 0; b < 2; ++b) {
+    p.mesh.body[b] = get_mesh(r);
+    p.mesh.quality[b] = r.get<meshing::MeshQuality>();
+    p.body[b] = read_condensed_body(body, pos, where);
+  }
+  const auto nw = r.get<std::uint64_t>();
+  for (std::uint64_t i = 0; i < nw; ++i) p.mesh.warnings.push_back(r.get_string());
+  p.mesh.mesh_seconds = r.get<double>();
+  p.wall_s = r.get<double>();
+  if (pos != body.size()) throw InputError(where + ": trailing bytes");
+  return p;
+}
+
+std::shared_ptr<CondensedGears> build(const Case& c, const BodyRequest& rq, const std::string& key) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto p = std::make_shared<CondensedGears>();
+  p->key = key;
+  meshing::BodyMeshRequest mr;
+  mr.wear = rq.worn_geometry;
+  mr.settings = c.mesh;
+  mr.settings.level = rq.level;
+  mr.timeout_seconds = c.fem.timeout;
+  p->mesh = meshing::build_gear_bodies(c.gear, mr, c.name);
+  p->mesh_s = p->mesh.mesh_seconds;
+  const analytic::GearPair pair(c.gear);
+  // Watch reach: the coast-side check looks 0.05 m around the pinion's boundary nodes.
+  const double reach = 0.1 * c.gear.module;
+  // Both gears at once: each is one ccx run and one factorisation.
+  std::exception_ptr failed[2];
+  auto condense = [&](int b) {
+    try {
+      const std::string gear = b == 0 ? "pinion" : "wheel";
+      BodyCondensation bc;
+      bc.name = fmt::format("{} L{} {} body", c.name, rq.level, gear);
+      bc.dir = rq.work / (gear + "_matrix");
+      bc.plane = c.fem.plane;
+      bc.thickness = c.gear.face_width;
+      bc.youngs_modulus = c.gear.youngs_modulus;
+      bc.poisson_ratio = c.gear.poisson_ratio;
+      bc.body = b;
+      bc.clamps = {Clamp{gear + "_bore", true, true}};
+      bc.load_nodes = contact_load_nodes(p->mesh.body[b], gear);
+      bc.interest_nodes = reach_nodes(p->mesh.body[b], b, pair, reach);
+      bc.threads = c.fem.threads;
+      bc.timeout_s = c.fem.timeout;
+      bc.keep_heap = c.fem.ccx_keep_heap;
+      p->body[b] = condense_body(p->mesh.body[b], bc);
+      check_condensed_body(p->mesh.body[b], bc, p->body[b], rq.work / (gear + "_check"));
+    } catch (...) {
+      failed[b] = std::current_exception();
+    }
+  };
+  std::thread wheel(condense, 1);
+  condense(0);
+  wheel.join();
+  for (const auto& f : failed)
+    if (f) std::rethrow_exception(f);
+  p->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::string log = fmt::format("# condensed gear bodies of {} at level {} ({})\nkey {}\n", c.name, rq.level,
+                                rq.worn_geometry ? "worn flanks meshed" : "healthy flanks", key);
+  log += fmt::format("mesh: {:.2f} s (both gears)\n", p->mesh_s);
+  for (int b = 0; b < 2; ++b) {
+    const CondensedBody& cb = p->body[b];
+    log += fmt::format("{}: {} nodes, {} elements, {} free dofs, {} load nodes, {} nodes of interest; ccx {:.2f} s "
+                       "(max RSS {:.0f} MB), reading the matrix {:.2f} s, factorisation {:.2f} s, condensation {:.2f} s; ccx check {:.2f} s: "
+                       "displacements {:.2e}, support forces {:.2e} of the largest\n",
+                       b == 0 ? "pinion" : "wheel", p->mesh.body[b].nodes.size(), p->mesh.body[b].elements.size(),
+                       cb.free_dofs, cb.load_nodes.size(), cb.interest_nodes.size(), cb.ccx_s, cb.max_rss_kb / 1024.0,
+                       cb.read_s, cb.factor_s, cb.condense_s, cb.check_s, cb.check_displacement, cb.check_reaction);
+  }
+  log += fmt::format("total {:.2f} s\n", p->wall_s);
+  write_file_atomic(rq.work / "bodies.txt", log);
+  std::fprintf(stderr, "gearval fem: condensed the gear bodies of %s at level %d in %.1f s (%zu + %zu nodes)\n",
+               c.name.c_str(), rq.level, p->wall_s, p->mesh.body[0].nodes.size(), p->mesh.body[1].nodes.size());
+  return p;
+}
+
+// Holds an exclusive flock on a file while alive.
+class FileLock {
+ public:
+  explicit FileLock(const fs::path& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
+    if (fd_ < 0) throw ToolError(fmt::format("cannot open the lock file {}: {}", path.string(), std::strerror(errno)));
+    while (::flock(fd_, LOCK_EX) != 0)
+      if (errno != EINTR) throw ToolError(fmt::format("cannot lock {}: {}", path.string(), std::strerror(errno)));
+  }
+  ~FileLock() {
+    ::flock(fd_, LOCK_UN);
+    ::close(fd_);
+  }
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  int fd_;
+};
+
+}  // namespace
+
+std::string body_key(const Case& c, const BodyRequest& rq) {
+  const auto& g = c.gear;
+  const auto& m = c.mesh;
+  std::string text = "gear bodies\n";
+  text += fmt::format("teeth {} {}\nmodule {}\npressure_angle {}\naddendum {}\nclearance {}\nface_width {}\n",
+                      g.teeth_pinion, g.teeth_wheel, number(g.module), number(g.pressure_angle),
+                      number(g.addendum_coefficient), number(g.tip_clearance_coefficient), number(g.face_width));
+  text += fmt::format("bores {} {}\nE {}\nnu {}\nplane {}\n", number(g.bore_radius_pinion),
+                      number(g.bore_radius_wheel), number(g.youngs_modulus), number(g.poisson_ratio),
+                      c.fem.plane == Plane::stress ? "stress" : "strain");
+  text += fmt::format("level {}\nelement {}\nteeth_modelled {}\nfar_teeth {}\nfillet_radius {}\ngeometry {}\n",
+                      rq.level, static_cast<int>(m.element), m.teeth_modelled, static_cast<int>(m.far_teeth),
+                      number(m.fillet_radius_coefficient), static_cast<int>(m.geometry));
+  text += fmt::format("contact_size {}\ntip_edge_radius {}\noff_flank {} {}\ncorner_size {}\n",
+                      number(m.contact_size_factor), number(m.tip_edge_radius), m.refine_off_flank_contact,
+                      m.off_flank_corner_refinement, number(m.corner_size_factor));
+  if (rq.worn_geometry)
+    for (const auto* w : {&rq.worn_geometry->pinion, &rq.worn_geometry->wheel}) {
+      text += "wear";
+      for (std::size_t i = 0; i < w->roll().size(); ++i) text += " " + number(w->roll()[i]) + ":" + number(w->depths()[i]);
+      text += "\n";
+    }
+  text += fmt::format("{}\nmodel {}\n", ccx_version(), GEARVAL_MODEL_VERSION);
+  return sha256_hex(text);
+}
+
+std::shared_ptr<const CondensedGears> condensed_gears(const Case& c, const BodyRequest& rq) {
+  const std::string key = body_key(c, rq);
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_future<std::shared_ptr<const CondensedGears>>> memory;
+  std::promise<std::shared_ptr<const CondensedGears>> promise;
+  std::shared_future<std::shared_ptr<const CondensedGears>> existing;
+  {
+    std::lock_guard<std::mutex> lock(mutex);
+    auto it = memory.find(key);
+    if (it != memory.end()) existing = it->second;
+    else memory[key] = promise.get_future().share();
+  }
+  if (existing.valid()) return existing.get();  // built (or being built) by another thread
+  try {
+    std::shared_ptr<CondensedGears> p;
+    const fs::path file = rq.store.empty() ? fs::path() : rq.store / (key + ".bin");
+    std::unique_ptr<FileLock> lock;
+    if (!rq.store.empty()) {
+      fs::create_directories(rq.store);
+      lock = std::make_unique<FileLock>(rq.store / (key + ".lock"));
+      std::error_code ec;
+      if (fs::exists(file, ec)) {
+        try {
+          p = std::make_shared<CondensedGears>(from_image(read_file(file), key, file.string()));
+          p->from_store = true;
+        } catch (const InputError& e) {
+          std::fprintf(stderr, "gearval fem: warning: %s: rebuilding it\n", e.what());
+          fs::remove(file, ec);
+        }
+      }
+    }
+    if (!p) {
+      BodyRequest at = rq;
+      at.work = rq.work / key.substr(0, 16);
+      p = build(c, at, key);
+      if (!file.empty()) write_file_atomic(file, image(*p));
+    }
+    p->mesh.params = c.gear;
+    p->mesh.settings = c.mesh;
+    p->mesh.settings.level = rq.level;
+    std::shared_ptr<const CondensedGears> done = p;
+    promise.set_value(done);
+    return done;
+  } catch (...) {
+    promise.set_exception(std::current_exception());
+    std::lock_guard<std::mutex> lock(mutex);
+    memory.erase(key);  // a later request tries again
+    throw;
+  }
+}
+
+std::vector<int> contact_load_nodes(const meshing::Mesh& body, const std::string& gear) {
+  std::set<int> nodes;
+  for (int j = -1; j <= 1; ++j)
+    for (const char* part : {"root", "flank", "tip"}) {
+      auto it = body.surfaces.find(fmt::format("{}_{}_{}", gear, part, j));
+      if (it == body.surfaces.end()) continue;
+      for (const auto& f : it->second) {
+        const auto& e = body.elements.at(f.element - 1);
+        const auto en = edge_nodes(e.type, f.face);
+        for (int k : {en.a, en.b, en.mid})
+          if (k >= 0) nodes.insert(e.nodes[k]);
+      }
+    }
+  if (nodes.empty()) throw InputError(fmt::format("the {} body mesh has no contact surfaces", gear));
+  return {nodes.begin(), nodes.end()};
+}
+
+std::vector<int> reach_nodes(const meshing::Mesh& body, int gear, const analytic::GearPair& pair, double reach) {
+  // Outer boundary: element edges used once, off the bore.
+  std::map<std::pair<int, int>, int> count;
+  for (const auto& e : body.elements)
+    for (int f = 1; f <= meshing::face_count(e.type); ++f) {
+      const auto en = edge_nodes(e.type, f);
+      ++count[std::minmax(e.nodes[en.a], e.nodes[en.b])];
+    }
+  const double a = pair.centre_distance();
+  const auto& me = gear == 0 ? pair.pinion() : pair.wheel();
+  const auto& other = gear == 0 ? pair.wheel() : pair.pinion();
+  const std::array<double, 2> centre = gear == 0 ? std::array<double, 2>{0, 0} : std::array<double, 2>{a, 0};
+  const std::array<double, 2> other_centre = gear == 0 ? std::array<double, 2>{a, 0} : std::array<double, 2>{0, 0};
+  // The body turns by up to one pitch over a period (either way, for margin).
+  const double pitch = 2 * 3.14159265358979323846 / me.teeth;
+  std::set<int> out;
+  for (const auto& [edge, n] : count) {
+    if (n != 1) continue;
+    for (int id : {edge.first, edge.second}) {
+      const auto& p = body.nodes.at(id - 1);
+      const double x = p.x - centre[0], y = p.y - centre[1], r = std::hypot(x, y);
+      if (r < me.root_radius * (1 - 1e-3)) continue;  // the bore
+      const double phi = std::atan2(y, x);
+      for (int k = -20; k <= 20; ++k) {
+        const double t = phi + k * pitch / 20;
+        const double dx = centre[0] + r * std::cos(t) - other_centre[0], dy = centre[1] + r * std::sin(t) - other_centre[1];
+        if (std::hypot(dx, dy) < other.tip_radius + reach) {
+          out.insert(id);
+          break;
+        }
+      }
+    }
+  }
+  return {out.begin(), out.end()};
+}
+
+}  // namespace gearval::fem
