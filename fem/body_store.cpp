@@ -295,6 +295,29 @@ std::shared_ptr<const CondensedGears> condensed_gears(const Case& c, const BodyR
   }
 }
 
+std::string bodies_csv(const CondensedGears& p) {
+  std::string out = "gear,key,nodes,elements,free_dofs,load_nodes,interest_nodes,min_scaled_jacobian,check_displacement,check_support\n";
+  for (int b = 0; b < 2; ++b) {
+    const CondensedBody& cb = p.body[b];
+    out += fmt::format("{},{},{},{},{},{},{},{:.6g},{:.3e},{:.3e}\n", b == 0 ? "pinion" : "wheel", p.key,
+                       p.mesh.body[b].nodes.size(), p.mesh.body[b].elements.size(), cb.free_dofs, cb.load_nodes.size(),
+                       cb.interest_nodes.size(), p.mesh.quality[b].min_scaled_jacobian, cb.check_displacement,
+                       cb.check_reaction);
+  }
+  return out;
+}
+
+std::string bodies_timing_csv(const CondensedGears& p) {
+  std::string out = "gear,mesh_s,ccx_s,read_s,factor_s,condense_s,check_s,max_rss_MB,total_s,from_store\n";
+  for (int b = 0; b < 2; ++b) {
+    const CondensedBody& cb = p.body[b];
+    out += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.0f},{:.3f},{}\n", b == 0 ? "pinion" : "wheel",
+                       p.mesh.mesh_seconds, cb.ccx_s, cb.read_s, cb.factor_s, cb.condense_s, cb.check_s,
+                       cb.max_rss_kb / 1024.0, p.wall_s, p.from_store ? 1 : 0);
+  }
+  return out;
+}
+
 std::vector<int> contact_load_nodes(const meshing::Mesh& body, const std::string& gear) {
   std::set<int> nodes;
   for (int j = -1; j <= 1; ++j)

@@ -43,6 +43,11 @@ std::string body_key(const Case& c, const BodyRequest& request);
 // not build the same one) and published atomically. Thread-safe.
 std::shared_ptr<const CondensedGears> condensed_gears(const Case& c, const BodyRequest& request);
 
+// One row per gear of what the bodies are (deterministic: key, nodes, elements, dofs, load and
+// interest nodes, ccx's check), and one of what they cost (metadata), as CSV texts.
+std::string bodies_csv(const CondensedGears& p);
+std::string bodies_timing_csv(const CondensedGears& p);
+
 // Node ids a body is condensed onto: every node of the drive-side contact surfaces of teeth -1,
 // 0, 1 (the loads), and every outer-boundary node that comes within `reach` of the other gear's
 // tip circle over a mesh period (with the loads, the interest: coast-side watch nodes).

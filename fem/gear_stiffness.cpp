@@ -427,6 +427,25 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
           const std::string& flank = body == 0 ? model.pairs[i].pinion_surface : model.pairs[i].wheel_surface;
           const std::string tip = fmt::format("{}_tip_{}", body == 0 ? "pinion" : "wheel", model.pairs[i].pair);
           const auto& centre = body == 0 ? model.pinion_centre : model.wheel_centre;
+          // The root curve below the involute start carries the depth the flank ends with,
+          // tapered to zero along it, as the worn outline does (the surface runs root to tip, so
+          // its last node is the involute start; chord length for arc length).
+          const std::string root = fmt::format("{}_root_{}", body == 0 ? "pinion" : "wheel", model.pairs[i].pair);
+          if (auto it = mesh.surfaces.find(root); it != mesh.surfaces.end() && !it->second.empty()) {
+            const auto& last = mesh.elements.at(it->second.back().element - 1);
+            const auto el = edge_nodes(last.type, it->second.back().face);
+            const auto& A = mesh.nodes.at(last.nodes[el.a] - 1);
+            const auto& B = mesh.nodes.at(last.nodes[el.b] - 1);
+            const auto& lip = std::hypot(A.x - centre[0], A.y - centre[1]) > std::hypot(B.x - centre[0], B.y - centre[1]) ? A : B;
+            for (const auto& f : it->second) {
+              const auto& e = mesh.elements.at(f.element - 1);
+              const auto en = edge_nodes(e.type, f.face);
+              for (int k : {en.a, en.b}) {
+                const auto& n = mesh.nodes.at(e.nodes[k] - 1);
+                cr.separation[e.nodes[k]] = wear_depth->at_root(body, std::hypot(n.x - lip.x, n.y - lip.y));
+              }
+            }
+          }
           for (const auto* name : {&flank, &tip}) {
             auto it = mesh.surfaces.find(*name);
             if (it == mesh.surfaces.end()) continue;
@@ -875,6 +894,13 @@ double expected_peak_memory_mb(int level, ContactSolver solver) {
   if (level <= finest) return measured[static_cast<std::size_t>(std::max(level, 0))];
   return measured.back() * std::pow(1.9, level - finest);
 }
+
+double expected_body_memory_mb(int level) {
+  // Level 3: the two ccx matrix runs side by side, 1205 + 1599 MB.
+  return 2900 * std::pow(1.9, level - 3);
+}
+
+double expected_position_memory_mb(int level) { return 400 * std::pow(1.9, level - 3); }
 
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas) {
   std::vector<std::size_t> order(thetas.size());

@@ -133,6 +133,10 @@ double first_increment(const Case& c, const analytic::GearPair& pair, double the
 // re-checked by ccx): 292 / 292 / 546 / 1049 / 1940 / 4090 MB at levels 0-5; times 1.9 per level beyond.
 // A bigger pair needs more.
 double expected_peak_memory_mb(int level, ContactSolver solver);
+// With fem.mesh_per_position = false: building both gear bodies (their two ccx runs at once
+// dominate), and one position's solve with the bodies stored [MB] (chen2021's measured runs).
+double expected_body_memory_mb(int level);
+double expected_position_memory_mb(int level);
 
 // Indices of `thetas` nearest a zone switch first (stable): solves beside a switch (tip-corner
 // contact, cut-backs) take up to 5x longer, and one started last leaves a core idle.

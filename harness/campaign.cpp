@@ -99,6 +99,37 @@ Plan plan_campaign(const CampaignOptions& o) {
     wear.memory_mb = 100;
     plan.jobs.push_back(wear);
 
+    // The condensed gear bodies every FE job of this case reuses (stage 0; fem/body_store.h), one
+    // per level and, for meshed wear, per wear state; they land in the shared store DIR/bodies.
+    const bool placed = c.fem.contact_solver == fem::ContactSolver::condensed && !c.fem.mesh_per_position;
+    const fs::path store = fs::absolute(o.out / "bodies");
+    const int level = o.level ? *o.level : c.fem.level;
+    const std::vector<double> states = o.cycles ? *o.cycles : c.fem.cycles;
+    if (placed) {
+      std::set<std::pair<int, double>> wanted;  // (level, wear state meshed, 0 = healthy)
+      if (o.convergence)
+        for (int l : c.fem.convergence_levels) wanted.insert({l, 0.0});
+      for (double cycles : states)
+        wanted.insert({level, c.fem.wear_representation == fem::WearRepresentation::geometry ? cycles : 0.0});
+      for (const auto& [l, cycles] : wanted) {
+        Job b;
+        b.kind = "bodies";
+        b.stage = 0;
+        b.case_name = c.name;
+        b.cycles = cycles;
+        b.label = fmt::format("{} gear bodies L{}{}", c.name, l, cycles > 0 ? fmt::format(" N={:g}", cycles) : "");
+        b.key = sha256_hex(fmt::format("bodies\nlevel={}\ncycles={}\n", l, number_arg(cycles)) + base);
+        b.args = {"fem-bodies", case_path.string(), "--level", std::to_string(l), "--cycles", number_arg(cycles),
+                  "--body-store", store.string(), "--out", "{out}"};
+        b.outputs = {"bodies.csv"};
+        b.memory_mb = fem::expected_body_memory_mb(l);
+        plan.jobs.push_back(b);
+      }
+    }
+    auto with_store = [&](std::vector<std::string> args) {
+      if (placed) args.insert(args.end(), {"--body-store", store.string()});
+      return args;
+    };
     if (o.convergence) {  // the GCI study that puts the FE uncertainty beside every figure
       Job conv;
       conv.kind = "convergence";
@@ -114,21 +145,21 @@ Plan plan_campaign(const CampaignOptions& o) {
       // counted against the memory budget. (Slurm gives every job one CPU.) -j does not change its
       // results, so it is not in the cache key.
       const int study_jobs = o.executor == "local" ? std::clamp(o.jobs, 1, 4) : 1;
-      conv.args = {"fem", case_path.string(), "--convergence", "--out", "{out}", "-j", std::to_string(study_jobs)};
+      conv.args = with_store({"fem", case_path.string(), "--convergence", "--out", "{out}", "-j", std::to_string(study_jobs)});
       conv.outputs = {"convergence.csv"};
       conv.timeout_s = 4 * 3600;
       const auto& levels = c.fem.convergence_levels;
-      conv.memory_mb = study_jobs * fem::expected_peak_memory_mb(*std::max_element(levels.begin(), levels.end()),
-                                                                       c.fem.contact_solver);
+      const int finest = *std::max_element(levels.begin(), levels.end());
+      conv.memory_mb = placed ? fem::expected_position_memory_mb(finest)
+                              : study_jobs * fem::expected_peak_memory_mb(finest, c.fem.contact_solver);
       plan.jobs.push_back(conv);
     }
-    const int level = o.level ? *o.level : c.fem.level;
     const int n = o.positions ? *o.positions : c.fem.positions;
     // Longest jobs first (fem::hardest_first).
     const std::vector<double> grid = o.theta ? *o.theta : fem::period_positions(pair, n);
     std::vector<double> thetas;
     for (std::size_t i : fem::hardest_first(pair, grid)) thetas.push_back(grid[i]);
-    for (double cycles : o.cycles ? *o.cycles : c.fem.cycles) {
+    for (double cycles : states) {
       for (double theta : thetas) {
         Job j;
         j.kind = "fem";
@@ -137,10 +168,11 @@ Plan plan_campaign(const CampaignOptions& o) {
         j.label = fmt::format("{} fem N={:g} theta={:.5f} L{}", c.name, cycles, theta, level);
         j.key = sha256_hex(fmt::format("fem\ntheta={}\nlevel={}\ncycles={}\n", number_arg(theta),
                                        level, number_arg(cycles)) + base);
-        j.args = {"fem", case_path.string(), "--theta", number_arg(theta), "--level",
-                  std::to_string(level), "--cycles", number_arg(cycles), "--out", "{out}", "-j", "1"};
+        j.args = with_store({"fem", case_path.string(), "--theta", number_arg(theta), "--level",
+                             std::to_string(level), "--cycles", number_arg(cycles), "--out", "{out}", "-j", "1"});
         j.outputs = {"tvms_fem.csv"};
-        j.memory_mb = fem::expected_peak_memory_mb(level, c.fem.contact_solver);
+        j.memory_mb = placed ? fem::expected_position_memory_mb(level)
+                             : fem::expected_peak_memory_mb(level, c.fem.contact_solver);
         j.result_exit_codes = {0, 1};  // 1: solved, a sanity check failed (named in `checks`)
         plan.jobs.push_back(j);
       }
@@ -361,6 +393,7 @@ void assemble_case(const JobCache& cache, const Plan& plan, const std::vector<Jo
       continue;
     }
     const fs::path entry = cache.entry(j);
+    if (j.kind == "bodies") continue;  // an artefact of the store, not a result
     if (j.kind == "wear" || j.kind == "convergence") {  // flat layout: later stages read DIR/<case>/*.csv
       for (const auto& e : fs::directory_iterator(entry))
         if (e.path().extension() == ".csv")
@@ -478,7 +511,18 @@ int run_campaign(const CampaignOptions& o) {
     return 0;
   }
   const JobCache cache(o.out);
-  const auto outcomes = o.executor == "slurm" ? run_slurm(cache, plan.jobs, o) : run_local(cache, plan.jobs, o);
+  // Stage by stage (Job::stage): the solves start once the bodies they reuse are stored. A failed
+  // body job does not stop stage 1: its solves build the bodies themselves, and fail with the cause.
+  std::vector<JobOutcome> outcomes(plan.jobs.size());
+  for (int stage = 0; stage <= 1; ++stage) {
+    std::vector<Job> jobs;
+    std::vector<std::size_t> at;
+    for (std::size_t i = 0; i < plan.jobs.size(); ++i)
+      if (plan.jobs[i].stage == stage) jobs.push_back(plan.jobs[i]), at.push_back(i);
+    if (jobs.empty()) continue;
+    const auto done = o.executor == "slurm" ? run_slurm(cache, jobs, o) : run_local(cache, jobs, o);
+    for (std::size_t k = 0; k < at.size(); ++k) outcomes[at[k]] = done[k];
+  }
   int exit_code = 0;
   std::vector<std::string> rows;
   for (const auto& name : plan.case_names) {

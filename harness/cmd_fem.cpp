@@ -30,6 +30,7 @@
 
 #include "analytic/gear_geometry.h"
 #include "fem/ccx_deck.h"
+#include "fem/body_store.h"
 #include "fem/gci.h"
 #include "fem/gear_stiffness.h"
 #include "harness/case_file.h"
@@ -500,9 +501,58 @@ void run_fem(const FemOptions& o) {
   if (rc) throw CommandExit{rc};
 }
 
+struct BodiesOptions {
+  std::string case_file, out, body_store, wear_representation;
+  int level = -1;
+  double cycles = 0;
+};
+
+// gearval fem-bodies: the gear bodies one case's positions share, built into the store once.
+void run_fem_bodies(const BodiesOptions& o) {
+  Case c = load_case(o.case_file);
+  if (!o.wear_representation.empty())
+    c.fem.wear_representation =
+        o.wear_representation == "gap" ? fem::WearRepresentation::gap : fem::WearRepresentation::geometry;
+  if (c.fem.contact_solver != fem::ContactSolver::condensed || c.fem.mesh_per_position)
+    throw InputError(fmt::format("{}: fem-bodies needs fem.contact_solver = \"condensed\" and fem.mesh_per_position = "
+                                 "false (the others mesh every position)", o.case_file));
+  if (o.cycles < 0) throw InputError(fmt::format("--cycles: negative cycle count {}", o.cycles));
+  analytic::WearState state;
+  const bool worn = o.cycles > 0 && c.fem.wear_representation == fem::WearRepresentation::geometry;
+  if (worn) state = wear_state_at(c, o.cycles);
+  const fs::path out(o.out);
+  fs::create_directories(out);
+  fem::BodyRequest br;
+  br.level = o.level >= 0 ? o.level : c.fem.level;
+  br.worn_geometry = worn ? &state : nullptr;
+  br.store = o.body_store;
+  br.work = o.body_store.empty() ? out / "work" : fs::path(o.body_store) / "work";
+  const auto bodies = fem::condensed_gears(c, br);
+  write_file_atomic(out / "bodies.csv", fem::bodies_csv(*bodies));
+  write_file_atomic(out / "bodies_timing.csv", fem::bodies_timing_csv(*bodies));
+  std::cout << fmt::format("gearval fem-bodies {}: level {}, {}: {} + {} nodes, key {}{}\n", c.name, br.level,
+                           worn ? fmt::format("worn flanks at N = {}", format_number(o.cycles)) : "healthy flanks",
+                           bodies->mesh.body[0].nodes.size(), bodies->mesh.body[1].nodes.size(),
+                           bodies->key.substr(0, 16), bodies->from_store ? " (from the store)" : "");
+}
+
 }  // namespace
 
 void add_fem_commands(CLI::App& app) {
+  {
+    auto* cmd = app.add_subcommand("fem-bodies", "mesh both gears once and condense their stiffness onto the contact "
+                                                 "surfaces (what every FE position of a case reuses)");
+    static BodiesOptions b;
+    cmd->add_option("CASE", b.case_file, "case file (TOML)")->required();
+    cmd->add_option("--out", b.out, "output directory (bodies.csv, bodies_timing.csv)")->required();
+    cmd->add_option("--body-store", b.body_store, "directory of condensed gear bodies (where they are published)");
+    cmd->add_option("--level", b.level, "mesh level (default fem.level)")->check(CLI::Range(0, 10));
+    cmd->add_option("--cycles", b.cycles, "wear state [pinion revolutions]: meshed worn with "
+                                          "fem.wear_representation = geometry, else the healthy bodies (default 0)");
+    cmd->add_option("--wear-representation", b.wear_representation, "override fem.wear_representation")
+        ->check(CLI::IsMember({"gap", "geometry"}));
+    cmd->callback([] { run_fem_bodies(b); });
+  }
   auto* cmd = app.add_subcommand("fem", "CalculiX reference TVMS (healthy and worn), or its mesh convergence study");
   static FemOptions o;
   cmd->add_option("CASE", o.case_file, "case file (TOML)")->required();

@@ -28,6 +28,9 @@ struct Job {
   std::vector<int> result_exit_codes = {0};
   double timeout_s = 3600;
   double memory_mb = 1024;  // estimate used by the scheduler's memory budget
+  // Jobs run stage by stage: stage 0 (the condensed gear bodies) completes before stage 1 (the
+  // solves that reuse them) starts, under either executor.
+  int stage = 1;
 };
 
 enum class JobStatus { done, cached, failed };

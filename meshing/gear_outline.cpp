@@ -63,6 +63,20 @@ std::function<Point2(double)> worn_root_curve(std::function<Point2(double)> root
   };
 }
 
+}  // namespace
+
+double root_wear_depth(const FlankWearProfile& wear, const analytic::ToothProfile& tp, double s) {
+  if (wear.empty() || s < 0) return 0;
+  const double xi_lo = tp.involute_roll_min(), h0 = wear.depth(xi_lo), length = wear.taper_length();
+  if (!(h0 > 0) || s >= length) return 0;
+  const double rb = tp.gear().base_radius, dxi = 1e-6;
+  const double ds = 0.5 * rb * ((xi_lo + dxi) * (xi_lo + dxi) - xi_lo * xi_lo);
+  const double dh_ds = (wear.depth(xi_lo + dxi) - h0) / ds;
+  return ramp(1 - s / length, h0, dh_ds * length);
+}
+
+namespace {
+
 // Samples of the involute between two rolls at uniform arc length of the healthy involute
 // (s = r_b xi^2 / 2), from `from` to `to` (either direction), end points exact.
 std::vector<double> involute_rolls(double from, double to, double rb, double spacing) {

@@ -115,6 +115,11 @@ GearOutline build_outline(const OutlineSpec& spec);
 // Throws InputError naming the first offending curve.
 void check_outline(const GearOutline& outline, const std::string& context);
 
+// Wear depth on the drive-side root curve `s` [m] of arc below the involute start, where the worn
+// outline tapers the depth the flank ends with (h0 = wear.depth(involute start)) to zero over the
+// taper length, C1 (the offset build_outline applies to the root curve).
+double root_wear_depth(const FlankWearProfile& wear, const analytic::ToothProfile& tp, double s);
+
 // Worn drive (upper) flank in the tooth frame: X(xi) - h(xi) n(xi), depth held beyond the tip.
 Point2 worn_flank_point(const analytic::ToothProfile& tp, const FlankWearProfile* wear, double xi);
 

@@ -953,6 +953,11 @@ double FlankWearDepth::at_roll(int body, double roll) const {
   return g.wear.depth(std::min(roll, g.tp->tip_roll()));
 }
 
+double FlankWearDepth::at_root(int body, double s) const {
+  const Gear& g = *gear_.at(body);
+  return root_wear_depth(g.wear, *g.tp, s);
+}
+
 double FlankWearDepth::at_radius(int body, double radius) const {
   const Gear& g = *gear_.at(body);
   if (radius <= g.base_radius) return 0;

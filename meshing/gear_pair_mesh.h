@@ -157,6 +157,8 @@ class FlankWearDepth {
   ~FlankWearDepth();
   double at_radius(int body, double radius) const;
   double at_roll(int body, double roll) const;
+  // On the drive-side root curve, `s` [m] of arc below the involute start (root_wear_depth).
+  double at_root(int body, double s) const;
 
  private:
   struct Gear;
