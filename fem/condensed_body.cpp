@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cholmod.h>
+#include <dlfcn.h>
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
@@ -22,6 +23,18 @@ namespace gearval::fem {
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// OpenBLAS (Debian's BLAS for CHOLMOD) would start a thread pool per call site; bodies are condensed
+// two at a time on their own threads, so one BLAS thread each keeps the cores busy without
+// oversubscription, and keeps the sums' order (the bits of the result) fixed.
+void single_threaded_blas() {
+  static const bool once = [] {
+    using SetThreads = void (*)(int);
+    if (auto f = reinterpret_cast<SetThreads>(::dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) f(1);
+    return true;
+  }();
+  (void)once;
+}
 
 int index_in(const std::vector<int>& sorted, int node) {
   const auto it = std::lower_bound(sorted.begin(), sorted.end(), node);
@@ -127,6 +140,7 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   //    complement on the kept dofs, S = L_kk L_kk', and (K^-1)_kk = S^-1. The condensation is
   //    then dense work on S alone; no solve ever runs over the whole body.
   const auto t_factor = Clock::now();
+  single_threaded_blas();
   std::vector<int> kept_of(static_cast<std::size_t>(n), -1);
   std::vector<int> kept;
   auto keep = [&](int row) {

@@ -62,15 +62,47 @@ void check_against_gold(const gearval::CsvData& now, const gearval::CsvData& gol
 
 TEST_CASE("FE regression against gold values: condensed contact, the default (chen2021_c025, level 0)",
           "[fem][regression][requires_ccx][condensed]") {
-  // Requirement: later runs of the default FE chain (condensed contact, mortar rows, finite sliding,
-  // 0.05 mm tip edge rounds) reproduce its reviewed reference within tolerance; the condensed
-  // solve's own checks pass, including ccx's re-solve at the first position.
+  // Requirement: later runs of the default FE chain (gear bodies meshed and condensed once and
+  // placed at every position, mortar rows, finite sliding, 0.05 mm tip edge rounds) reproduce its
+  // reviewed reference within tolerance; every check passes, including ccx's static solve of each
+  // condensed body.
   const auto gold = read_gold("chen2021_c025_L0_condensed.csv");
   const fs::path out = solve("regression_condensed", "");
   check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
   const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
   CHECK(first.find("slave rows: mortar") != std::string::npos);
+  // The bodies were built once, by whichever solve came first, and checked by ccx then.
+  int built = 0;
+  for (const auto& e : fs::recursive_directory_iterator(out / "work"))
+    if (e.path().filename() == "bodies.txt") {
+      ++built;
+      const std::string log = gearval::read_file(e.path());
+      INFO(log);
+      CHECK(log.find("ccx check") != std::string::npos);
+    }
+  CHECK(built == 1);
+}
+
+TEST_CASE("FE regression against gold values: condensed contact on a mesh per position, the cross-check "
+          "(chen2021_c025, level 0)",
+          "[fem][regression][requires_ccx][condensed]") {
+  // Requirement: fem.mesh_per_position = true (the pair re-meshed at every position with nodes on
+  // the kinematic contact points, both gears condensed for it) reproduces its reviewed reference,
+  // ccx re-solves both gears under the contact forces at the first position, and the default
+  // engine's gold agrees with it within 0.5 % and the same FE zones (it differs by the flanks'
+  // discretisation only: no node on the contact point, the whole flank at the contact size).
+  const auto gold = read_gold("chen2021_c025_L0_condensed_per_position.csv");
+  const fs::path out = solve("regression_per_position", " --mesh-per-position true");
+  check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
+  const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
   CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);
+  const auto placed = read_gold("chen2021_c025_L0_condensed.csv");
+  REQUIRE(placed.rows.size() == gold.rows.size());
+  for (std::size_t i = 0; i < gold.rows.size(); ++i) {
+    INFO("placed gold against the per-position gold: row " << i);
+    CHECK(placed.number(i, "k_N_per_m") == gearval::test::near(gold.number(i, "k_N_per_m"), 5e-3));
+    CHECK(placed.rows[i][placed.column("zone_fe")] == gold.rows[i][gold.column("zone_fe")]);
+  }
 }
 
 TEST_CASE("FE regression against gold values: ccx penalty contact, and the condensed default agrees with it "
@@ -135,6 +167,7 @@ TEST_CASE("fem.condensed_corner_angle_deg decides whether chen2021's undercut li
     const fs::path case_file = root / fmt::format("a{}.toml", angle_deg);
     gearval::write_file_atomic(case_file, gearval::read_file(fs::path(GEARVAL_SOURCE_DIR) / "cases/chen2021.toml") +
                                               fmt::format("\n[fem]\ncontact_solver = \"condensed\"\n"
+                                                          "mesh_per_position = true\n"
                                                           "condensed_constraints = \"node_to_segment\"\n"
                                                           "condensed_corner_angle_deg = {}\n"
                                                           "[mesh]\ntip_edge_radius_mm = 0\n",

@@ -1,10 +1,13 @@
 #!/bin/sh
 # Regenerates the FE regression candidate and, only with --approve, makes it the gold file.
 #
-#   tests/fem/gold/regenerate.sh condensed|ccx [--approve]   (GEARVAL=path/to/gearval, default build/harness/gearval)
+#   tests/fem/gold/regenerate.sh condensed|per_position|ccx [--approve]
+#   (GEARVAL=path/to/gearval, default build/harness/gearval)
 #
-# condensed (the default fem.contact_solver, with its defaults) -> chen2021_c025_L0_condensed.csv;
-# ccx (penalty contact in ccx, the cross-check, on the same default meshes) -> chen2021_c025_L0.csv.
+# condensed (the default fem.contact_solver, with its defaults: gear bodies condensed once and
+# placed) -> chen2021_c025_L0_condensed.csv; per_position (the same solver on a mesh per position,
+# fem.mesh_per_position = true, the cross-check) -> chen2021_c025_L0_condensed_per_position.csv;
+# ccx (penalty contact in ccx, on per-position meshes) -> chen2021_c025_L0.csv.
 # Without --approve: solves the regression positions into tests/fem/gold/candidate/ (not committed)
 # and prints old vs new k per position. Review that table (and candidate/tvms_fem.csv: checks must
 # be "ok"), then rerun with --approve to copy the candidate over the gold file and commit it with a
@@ -15,9 +18,11 @@ root=$(cd "$here/../../.." && pwd)
 gearval=${GEARVAL:-$root/build/harness/gearval}
 solver=${1:-}
 case $solver in
-  condensed) gold=$here/chen2021_c025_L0_condensed.csv ;;
-  ccx) gold=$here/chen2021_c025_L0.csv ;;
-  *) echo "usage: $0 condensed|ccx [--approve]" >&2; exit 2 ;;
+  condensed) gold=$here/chen2021_c025_L0_condensed.csv; args="--contact-solver condensed" ;;
+  per_position) gold=$here/chen2021_c025_L0_condensed_per_position.csv
+    args="--contact-solver condensed --mesh-per-position true" ;;
+  ccx) gold=$here/chen2021_c025_L0.csv; args="--contact-solver ccx" ;;
+  *) echo "usage: $0 condensed|per_position|ccx [--approve]" >&2; exit 2 ;;
 esac
 shift
 cand=$here/candidate/$solver
@@ -31,7 +36,7 @@ if [ "${1:-}" = "--approve" ]; then
   exit 0
 fi
 rm -rf "$cand"
-"$gearval" fem "$root/cases/chen2021_c025.toml" --contact-solver "$solver" --out "$cand" --theta "$thetas" \
+"$gearval" fem "$root/cases/chen2021_c025.toml" $args --out "$cand" --theta "$thetas" \
   --level "$level" -j 1
 if [ -f "$gold" ]; then
   python3 - "$gold" "$cand/tvms_fem.csv" <<'PY'
