@@ -430,6 +430,10 @@ GearOutline build_outline(const OutlineSpec& spec) {
       for (const auto& [l, xi] : spec.split_rolls)
         if (l == label && xi > tp.involute_roll_min() + 1e-9 && xi < xi_top - 1e-9)
           splits.push_back(xi);
+      if (contains(spec.surface_labels, label))
+        for (const auto& [lo, hi] : spec.corner_roll_ranges)
+          for (double xi : {lo, hi})
+            if (xi > tp.involute_roll_min() + 1e-9 && xi < xi_top - 1e-9) splits.push_back(xi);
       std::sort(splits.rbegin(), splits.rend());
       cuts.insert(cuts.end(), splits.begin(), splits.end());
       cuts.push_back(tp.involute_roll_min());
@@ -442,6 +446,9 @@ GearOutline build_outline(const OutlineSpec& spec) {
         c.fine = fine;
         c.surface = surface;
         c.contact_refine = spec.refine_surface_flanks && !surface.empty();
+        for (const auto& [lo, hi] : spec.corner_roll_ranges)
+          if (!surface.empty() && std::min(cuts[i], cuts[i + 1]) >= lo - 1e-9 && std::max(cuts[i], cuts[i + 1]) <= hi + 1e-9)
+            c.corner_refine = true;
         c.exact = [drive_local, glob](double xi) { return glob(drive_local(xi)); };
         for (double xi : involute_rolls(cuts[i], cuts[i + 1], rb, spacing)) {
           c.params.push_back(xi);

@@ -29,6 +29,7 @@ struct OutlineCurve {
   std::string surface;      // contact surface name ("" if none)
   bool edge_round = false;  // arc of a tip edge round (meshed at SizeField::h_round)
   bool contact_refine = false;  // meshed at the contact size along its whole length
+  bool corner_refine = false;   // meshed at the corner size along its whole length
 };
 
 struct GearOutline {
@@ -93,6 +94,9 @@ struct OutlineSpec {
   // (a mesh valid at every pinion rotation, placed by a rigid rotation), instead of around
   // refine_points only.
   bool refine_surface_flanks = false;
+  // Roll ranges of those drive flanks meshed at the corner size (where the other gear's tip
+  // corner passes over the rotations of a mesh period); the flank is split at their ends.
+  std::vector<std::pair<double, double>> corner_roll_ranges;
 };
 
 // A circular round of radius rho tangent to the upper (drive) flank X(xi) and to the tip circle,

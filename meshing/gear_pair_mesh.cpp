@@ -31,6 +31,7 @@ using analytic::ToothProfile;
 constexpr double h_contact0 = 0.4 / 4.5, h_fine0 = 0.6 / 4.5, h_far0 = 3.0 / 4.5;
 constexpr double contact_dist_min = 0.25, contact_dist_max = 1.5, fine_dist_max = 2.0;
 constexpr double corner_dist = 0.25;  // tip-corner size grows to h_fine over this
+constexpr double corner_trace_below = 0.1;  // flank below the lowest contact point at the corner size
 constexpr double wear_taper_length = 0.1e-3;  // [m] of flank below/above the wear table
 
 ElementType element_type_of(int gmsh_type) {
@@ -811,6 +812,15 @@ GearBodies build_gear_bodies(const analytic::GearPairParameters& params, const B
     const double lowest = b == 0 ? pair.lowest_contact_roll_pinion() : pair.lowest_contact_roll_wheel();
     const bool lip = layout.tp(b).involute_roll_min() > lowest + 1e-12;
     if (st.refine_off_flank_contact && lip) s.end_refine_labels = s.surface_labels;
+    // The other gear's tip corner bears beyond the kinematic path beside the zone switches (load-
+    // extended contact), sliding down this flank from its lowest point of contact: that stretch
+    // (corner_trace_below of arc below it, a tenth of that above) is meshed at the corner size.
+    if (st.corner_size_factor > 0) {
+      const double rb = b == 0 ? layout.gp().base_radius : layout.gw().base_radius;
+      const double s0 = 0.5 * rb * lowest * lowest, below = corner_trace_below * params.module;
+      const double lo = std::sqrt(std::max(0.0, 2 * (s0 - below) / rb)), hi = std::sqrt(2 * (s0 + 0.1 * below) / rb);
+      s.corner_roll_ranges.push_back({lo, hi});
+    }
     try {
       outline[b] = build_outline(s);
     } catch (const InputError& e) {

@@ -83,10 +83,11 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
   const std::vector<int> curve_tags = build_geometry(o, refine_tags);
   gmsh::model::geo::synchronize();
 
-  std::vector<double> fine_curves, round_curves, contact_curves;
+  std::vector<double> fine_curves, round_curves, contact_curves, corner_curves;
   for (std::size_t i = 0; i < o.curves.size(); ++i) {
     if (o.curves[i].fine) fine_curves.push_back(curve_tags[i]);
     if (o.curves[i].contact_refine) contact_curves.push_back(curve_tags[i]);
+    if (o.curves[i].corner_refine) corner_curves.push_back(curve_tags[i]);
     if (o.curves[i].edge_round) round_curves.push_back(curve_tags[i]);
   }
   namespace field = gmsh::model::mesh::field;
@@ -120,6 +121,8 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
   if (!contact_curves.empty())  // the same grading about a whole flank as about a contact point
     fields.push_back(threshold(curve_distance(contact_curves, 400), s.h_contact, s.h_far, s.contact_dist_min,
                                s.contact_dist_max, false));
+  if (s.h_corner > 0 && !corner_curves.empty())  // as about a corner point, along a flank segment
+    fields.push_back(threshold(curve_distance(corner_curves, 200), s.h_corner, s.h_fine, 0.0, s.corner_dist, true));
   if (s.h_round > 0 && !round_curves.empty())  // h_fine beyond corner_dist: only near the rounds
     fields.push_back(threshold(curve_distance(round_curves, 20), s.h_round, s.h_fine, 0.0, s.corner_dist, true));
   if (s.h_corner > 0 && !corners.empty()) {
