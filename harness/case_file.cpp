@@ -203,7 +203,7 @@ Case load_case(const std::filesystem::path& file) {
 
 std::string describe_case(const Case& c) {
   std::ostringstream out;
-  out << fmt::format("case {} ({})\n", c.name, c.source.empty() ? "built-in" : c.source.string());
+  out << fmt::format("case {} ({})\n", c.name, c.source.empty() ? "built-in" : c.source.filename().string());
   std::string section;
   for (const auto& key : case_schema()) {
     const std::string sec = key.path.substr(0, key.path.find('.'));

@@ -444,7 +444,8 @@ void run_compare(const CompareOptions& o) {
                    "diff_pct", "gci_pct"});
   nlohmann::ordered_json js;
   js["case"] = c.name;
-  js["case_file"] = fs::absolute(o.case_file).lexically_normal().string();
+  // Relative to the output directory, so the file does not depend on where the tool ran.
+  js["case_file"] = fs::absolute(o.case_file).lexically_normal().lexically_relative(fs::absolute(out).lexically_normal()).string();
   js["mesh_period_rad"] = period;
   js["zones"] = reports::to_string(zones);
   js["fe_stiffness"] = o.fe_stiffness;
@@ -595,7 +596,8 @@ int run_gate(const std::string& dir, std::string tolerances, const std::string& 
     if (fs::exists(js_file)) {
       const auto js = nlohmann::json::parse(read_file(js_file), nullptr, false);
       if (!js.is_discarded() && js.contains("case_file") && js["case_file"].is_string()) {
-        const fs::path cf(js["case_file"].get<std::string>());
+        fs::path cf(js["case_file"].get<std::string>());
+        if (cf.is_relative()) cf = fs::path(dir) / cf;  // written relative to its directory
         tried.push_back(cf.parent_path() / (cf.stem().string() + ".gate.toml"));
       }
     }
