@@ -11,7 +11,6 @@
 #include <map>
 #include <mutex>
 #include <set>
-#include <sstream>
 #include <cstring>
 
 #include "fem/ccx_runner.h"
@@ -20,7 +19,6 @@
 #include "util/binary_image.h"
 #include "util/error.h"
 #include "util/hash.h"
-#include "util/subprocess.h"
 
 namespace gearval::fem {
 
@@ -31,33 +29,6 @@ namespace {
 constexpr char magic[] = "gearval condensed pair 1\n";
 
 std::string number(double x) { return fmt::format("{:.17g}", x); }
-
-// The first line of `ccx -v` naming its version (part of the key: another ccx, another matrix).
-std::string ccx_version() {
-  static const std::string v = [] {
-    std::string out = "unknown";
-    try {
-      const fs::path tmp = fs::temp_directory_path() / fmt::format("gearval_ccx_version_{}.txt", ::getpid());
-      ProcessSpec spec;
-      spec.argv = {ccx_executable(), "-v"};
-      spec.stdout_path = tmp;
-      spec.timeout_s = 30;
-      run_process(spec);
-      std::istringstream in(read_file(tmp));
-      std::string line;
-      while (std::getline(in, line))
-        if (line.find("Version") != std::string::npos) {
-          out = line;
-          break;
-        }
-      std::error_code ec;
-      fs::remove(tmp, ec);
-    } catch (const std::exception&) {
-    }
-    return out;
-  }();
-  return v;
-}
 
 void put_mesh(std::string& out, const meshing::Mesh& m) {
   binary::put_array(out, m.nodes.data(), m.nodes.size());

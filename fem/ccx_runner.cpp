@@ -18,6 +18,7 @@
 
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/subprocess.h"
 
 extern char** environ;
 
@@ -85,6 +86,19 @@ std::string block_problem(const DatFile& dat, const std::vector<ExpectedBlock>& 
 }
 
 }  // namespace
+
+std::string ccx_version() {
+  static const std::string version = [] {
+    std::string exe;
+    try {
+      exe = ccx_executable();
+    } catch (const ToolError&) {
+      return std::string("unavailable");
+    }
+    return first_output_line({exe, "-v"}, "Version");
+  }();
+  return version;
+}
 
 CcxRun run_ccx(const CcxJob& job_in, const std::string& executable) {
   CcxJob job = job_in;

@@ -50,6 +50,8 @@ struct CcxRun {
 
 // The ccx executable: $GEARVAL_CCX if set, else "ccx" on PATH. Throws ToolError if not found.
 std::string ccx_executable();
+// The line of `ccx -v` naming its version ("unavailable" without a ccx); computed once.
+std::string ccx_version();
 
 // Runs the job; stdout.txt / stderr.txt and ccx's job.sta, job.cvg, job.dat, job.12d stay in
 // job.dir. Throws ToolError("ccx job 'NAME' failed: REASON (log: PATH)") on any failure, except

@@ -41,6 +41,31 @@ int index_in(const std::vector<int>& sorted, int node) {
   return it != sorted.end() && *it == node ? static_cast<int>(it - sorted.begin()) : -1;
 }
 
+// The body's deck (material, clamps; its stiffness stored, or a static step) and its ccx job.
+BodyDeckSpec body_deck(const BodyCondensation& rq, const std::string& title, bool store_matrix) {
+  BodyDeckSpec spec;
+  spec.title = title;
+  spec.plane = rq.plane;
+  spec.thickness = rq.thickness;
+  spec.youngs_modulus = rq.youngs_modulus;
+  spec.poisson_ratio = rq.poisson_ratio;
+  spec.body = rq.body;
+  spec.clamps = rq.clamps;
+  spec.store_matrix = store_matrix;
+  return spec;
+}
+CcxJob body_job(const BodyCondensation& rq, const std::string& name, const std::filesystem::path& dir,
+                std::string deck) {
+  CcxJob job;
+  job.name = name;
+  job.dir = dir;
+  job.deck = std::move(deck);
+  job.threads = rq.threads;
+  job.timeout_s = rq.timeout_s;
+  job.keep_heap = rq.keep_heap;
+  return job;
+}
+
 }  // namespace
 
 int CondensedBody::interest_index(int node) const { return index_in(interest_nodes, node); }
@@ -59,22 +84,8 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   if (out.load_nodes.empty()) throw InputError(fmt::format("{}: no load nodes to condense onto", rq.name));
 
   // 1. ccx stores the stiffness (bore clamped in gearval, not in ccx).
-  BodyDeckSpec spec;
-  spec.title = fmt::format("{}: stiffness, unconstrained", rq.name);
-  spec.plane = rq.plane;
-  spec.thickness = rq.thickness;
-  spec.youngs_modulus = rq.youngs_modulus;
-  spec.poisson_ratio = rq.poisson_ratio;
-  spec.body = rq.body;
-  spec.clamps = rq.clamps;
-  spec.store_matrix = true;
-  CcxJob job;
-  job.name = rq.name;
-  job.dir = rq.dir;
-  job.deck = write_body_deck(mesh, spec);
-  job.threads = rq.threads;
-  job.timeout_s = rq.timeout_s;
-  job.keep_heap = rq.keep_heap;
+  const CcxJob job = body_job(rq, rq.name, rq.dir,
+                              write_body_deck(mesh, body_deck(rq, rq.name + ": stiffness, unconstrained", true)));
   const CcxRun run = run_ccx(job);
   out.ccx_s = run.wall_s;
   out.max_rss_kb = run.max_rss_kb;
@@ -207,7 +218,6 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   const auto t_condense = Clock::now();
   const Eigen::Index nl = 2 * static_cast<Eigen::Index>(out.load_nodes.size());
   const Eigen::Index ni = 2 * static_cast<Eigen::Index>(out.interest_nodes.size());
-  std::vector<Eigen::Index> columns;  // load dofs that are free (a clamped one moves nothing)
   Eigen::MatrixXd E = Eigen::MatrixXd::Zero(m, nl);
   for (std::size_t j = 0; j < out.load_nodes.size(); ++j)
     for (int d = 0; d < 2; ++d)
@@ -223,52 +233,42 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   for (int k = 0; k < Kcf.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Kcf, k); it; ++it)
       out.support.row(it.row()) += it.value() * E.row(kept_of[k]);
-  // Symmetric up to round-off on the load x load block (Maxwell-Betti).
   out.condense_s = since(t_condense);
   return out;
 }
 
-void check_condensed_body(const meshing::Mesh& mesh, const BodyCondensation& rq, CondensedBody& b,
-                          const std::filesystem::path& dir) {
-  BodyDeckSpec spec;
-  spec.title = fmt::format("{}: static check of the condensed block", rq.name);
-  spec.plane = rq.plane;
-  spec.thickness = rq.thickness;
-  spec.youngs_modulus = rq.youngs_modulus;
-  spec.poisson_ratio = rq.poisson_ratio;
-  spec.body = rq.body;
-  spec.clamps = rq.clamps;
-  spec.store_matrix = false;
+CcxAgreement ccx_agreement(const meshing::Mesh& mesh, const BodyCondensation& rq, const CondensedBody& b,
+                           const std::map<int, std::array<double, 2>>& loads, const std::string& name,
+                           const std::filesystem::path& dir) {
+  BodyDeckSpec spec = body_deck(rq, name + ": static solve against the condensed block", false);
   Eigen::VectorXd load = Eigen::VectorXd::Zero(b.compliance.cols());
-  for (std::size_t j = 0; j < b.load_nodes.size(); j += 16) {
-    const double fx = 100 * std::cos(0.7 * static_cast<double>(j)), fy = 100 * std::sin(0.7 * static_cast<double>(j));
-    spec.loads.push_back({b.load_nodes[j], fx, fy});
-    spec.displacement_nodes.push_back(b.load_nodes[j]);
-    load[2 * static_cast<Eigen::Index>(j)] = fx, load[2 * static_cast<Eigen::Index>(j) + 1] = fy;
+  for (const auto& [node, f] : loads) {
+    if (f[0] == 0 && f[1] == 0) continue;
+    const int l = b.load_index(node);
+    if (l < 0) throw InputError(fmt::format("{}: node {} carries no condensed load", name, node));
+    spec.loads.push_back({node, f[0], f[1]});
+    spec.displacement_nodes.push_back(node);
+    load[2 * l] += f[0], load[2 * l + 1] += f[1];
   }
-  CcxJob job;
-  job.name = rq.name + " (check)";
-  job.dir = dir;
-  job.deck = write_body_deck(mesh, spec);
-  job.threads = rq.threads;
-  job.timeout_s = rq.timeout_s;
-  job.keep_heap = rq.keep_heap;
+  CcxJob job = body_job(rq, name, dir, write_body_deck(mesh, spec));
   std::set<int> clamped;
   for (const auto& d : b.support_dofs) clamped.insert(d[0]);
   job.expected = {{"displacements", "WATCH", 1.0, static_cast<int>(spec.displacement_nodes.size()), 3, true},
                   {"forces", "FIXED", 1.0, static_cast<int>(clamped.size()), 3, true}};
-  const auto t0 = Clock::now();
   const CcxRun run = run_ccx(job);
-  b.max_rss_kb = std::max(b.max_rss_kb, run.max_rss_kb);
+  CcxAgreement a;
+  a.wall_s = run.wall_s;
+  a.max_rss_kb = run.max_rss_kb;
   const Eigen::VectorXd u = b.compliance * load, internal = b.support * load;
-  double du = 0, umax = 0, dr = 0, rmax = 0;
   const DatBlock& U = *run.dat.find("displacements", "WATCH", 1.0);
   for (std::size_t i = 0; i < U.ids.size(); ++i) {
     const int k = b.interest_index(U.ids[i]);
     if (k < 0) continue;
-    du = std::max(du, std::hypot(U.values[i][0] - u[2 * k], U.values[i][1] - u[2 * k + 1]));
-    umax = std::max(umax, std::hypot(u[2 * k], u[2 * k + 1]));
+    a.displacement_diff = std::max(a.displacement_diff, std::hypot(U.values[i][0] - u[2 * k], U.values[i][1] - u[2 * k + 1]));
+    a.displacement_max = std::max(a.displacement_max, std::hypot(u[2 * k], u[2 * k + 1]));
   }
+  // ccx's RF is the internal force K u, also at a clamped dof that carries a load (a mortar row's
+  // slave node on the Hertz model's symmetry line): compared with K_cf u, clamped dofs only.
   std::map<std::array<int, 2>, double> rf;
   const DatBlock& RF = *run.dat.find("forces", "FIXED", 1.0);
   for (std::size_t i = 0; i < RF.ids.size(); ++i)
@@ -278,17 +278,28 @@ void check_condensed_body(const meshing::Mesh& mesh, const BodyCondensation& rq,
     if (it == rf.end())
       throw ToolError(fmt::format("ccx job '{}' printed no reaction at node {} (log: {})", job.name,
                                   b.support_dofs[k][0], (job.dir / "stdout.txt").string()));
-    dr = std::max(dr, std::abs(it->second - internal[static_cast<Eigen::Index>(k)]));
-    rmax = std::max(rmax, std::abs(internal[static_cast<Eigen::Index>(k)]));
+    const double mine = internal[static_cast<Eigen::Index>(k)];
+    a.support_diff = std::max(a.support_diff, std::abs(it->second - mine));
+    a.support_max = std::max(a.support_max, std::abs(mine));
   }
-  b.check_displacement = umax > 0 ? du / umax : 1.0;
-  b.check_reaction = rmax > 0 ? dr / rmax : 1.0;
-  b.check_s = since(t0);
+  return a;
+}
+
+void check_condensed_body(const meshing::Mesh& mesh, const BodyCondensation& rq, CondensedBody& b,
+                          const std::filesystem::path& dir) {
+  std::map<int, std::array<double, 2>> loads;
+  for (std::size_t j = 0; j < b.load_nodes.size(); j += 16)
+    loads[b.load_nodes[j]] = {100 * std::cos(0.7 * static_cast<double>(j)), 100 * std::sin(0.7 * static_cast<double>(j))};
+  const CcxAgreement a = ccx_agreement(mesh, rq, b, loads, rq.name + " (check)", dir);
+  b.max_rss_kb = std::max(b.max_rss_kb, a.max_rss_kb);
+  b.check_displacement = a.displacement_max > 0 ? a.displacement_diff / a.displacement_max : 1.0;
+  b.check_reaction = a.support_max > 0 ? a.support_diff / a.support_max : 1.0;
+  b.check_s = a.wall_s;
   // ccx prints 7 significant digits; a broken dof map or clamp is off by O(1).
   if (!(b.check_displacement < 1e-5 && b.check_reaction < 1e-4))
     throw ToolError(fmt::format("{}: ccx's static solve differs from the condensed block by {:.2e} of the largest "
                                 "displacement and {:.2e} of the largest support force (matrix path broken; log: {})",
-                                rq.name, b.check_displacement, b.check_reaction, (job.dir / "stdout.txt").string()));
+                                rq.name, b.check_displacement, b.check_reaction, (dir / "stdout.txt").string()));
 }
 
 void append_condensed_body(std::string& out, const CondensedBody& b) {

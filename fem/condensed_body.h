@@ -9,6 +9,7 @@
 #include <array>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -56,6 +57,19 @@ struct BodyCondensation {
 // Throws ToolError (ccx failed or wrote no matrix; the matrix is not positive definite) or
 // InputError (a node is not on the body).
 CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& request);
+
+// ccx's static solve of the body (job `name` in `dir`) under nodal loads (node ids of `mesh`, the
+// body's frame [N]) against the block: the largest displacement difference at the loaded nodes and
+// the largest displacement there, the same for the support forces [m], [N]. Throws ToolError if ccx
+// fails or prints no force at a clamped dof.
+struct CcxAgreement {
+  double displacement_diff = 0, displacement_max = 0, support_diff = 0, support_max = 0;
+  double wall_s = 0;
+  long max_rss_kb = 0;
+};
+CcxAgreement ccx_agreement(const meshing::Mesh& mesh, const BodyCondensation& request, const CondensedBody& body,
+                           const std::map<int, std::array<double, 2>>& loads, const std::string& name,
+                           const std::filesystem::path& dir);
 
 // The check of the matrix path (reading, dof map, clamping, factorisation, condensation): ccx
 // solves the body statically (in `dir`) under loads at every 16th load node, and its displacements

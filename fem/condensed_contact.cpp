@@ -11,7 +11,6 @@
 #include <stdexcept>
 
 #include "fem/ccx_deck.h"
-#include "fem/ccx_runner.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
 
@@ -388,15 +387,21 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   // 2. Each gear's compliance: given (condensed once, placed rigidly), or condensed here on the
   //    request mesh onto every node of the contact surfaces.
   const auto& gear_name = rq.body_names;
-  auto ccx_job = [&](const std::string& what, const std::string& deck) {
-    CcxJob job;
-    job.name = rq.name + " (" + what + ")";
-    job.dir = rq.dir / what;
-    job.deck = deck;
-    job.threads = rq.threads;
-    job.timeout_s = rq.timeout_s;
-    job.keep_heap = rq.keep_heap;
-    return job;
+  // The material, clamps and ccx settings of body g, as condense_body and its checks take them.
+  auto body_condensation = [&](int g) {
+    BodyCondensation bc;
+    bc.name = fmt::format("{} ({}_matrix)", rq.name, gear_name[g]);
+    bc.dir = rq.dir / (gear_name[g] + "_matrix");
+    bc.plane = rq.plane;
+    bc.thickness = rq.thickness;
+    bc.youngs_modulus = rq.youngs_modulus;
+    bc.poisson_ratio = rq.poisson_ratio;
+    bc.body = g;
+    bc.clamps = rq.clamps[g];
+    bc.threads = rq.threads;
+    bc.timeout_s = rq.timeout_s;
+    bc.keep_heap = rq.keep_heap;
+    return bc;
   };
   const bool given = rq.bodies[0].body && rq.bodies[1].body;
   if (!given && (rq.bodies[0].body || rq.bodies[1].body))
@@ -413,18 +418,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       G.offset = pb.node_offset;
       G.c = std::cos(pb.angle), G.s = std::sin(pb.angle);
     } else {
-      BodyCondensation bc;
-      bc.name = fmt::format("{} ({}_matrix)", rq.name, gear_name[g]);
-      bc.dir = rq.dir / (gear_name[g] + "_matrix");
-      bc.plane = rq.plane;
-      bc.thickness = rq.thickness;
-      bc.youngs_modulus = rq.youngs_modulus;
-      bc.poisson_ratio = rq.poisson_ratio;
-      bc.body = g;
-      bc.clamps = rq.clamps[g];
-      bc.threads = rq.threads;
-      bc.timeout_s = rq.timeout_s;
-      bc.keep_heap = rq.keep_heap;
+      BodyCondensation bc = body_condensation(g);
       for (const auto& cp : rq.pairs)
         for (const auto* name : {&cp.slave_surface, &cp.master_surface})
           for (const auto& f : mesh.surfaces.at(*name))
@@ -501,7 +495,6 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   if (active.empty()) throw ToolError(fmt::format("{}: no slave node within {} m of its master", rq.name, rq.candidate_window));
   std::size_t computed = 0;
   std::vector<ContactQpResult> qp(rq.loads.size());
-  const auto t_solve = Clock::now();
   std::map<std::string, std::vector<std::array<int, 2>>> edges_of_surface;
   for (const auto& cp : rq.pairs)
     for (const auto* name : {&cp.slave_surface, &cp.master_surface}) {
@@ -755,7 +748,6 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
                             : "the small-sliding linearisation, or a master corner turning less than "
                               "fem.condensed_corner_angle_deg"));
   }
-  const double own_s = since(t_solve);
 
   // 4. Wheel-bore reactions at the middle torque, R = K_cf K_ff^-1 f - f_c; with rq.ccx_recheck
   //    ccx re-solves each gear (on its own mesh, in its own frame) under the same nodal forces, and
@@ -794,51 +786,15 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     if (G.body == 1)
       for (const auto& [node, v] : R) res.support_ids.push_back(node), res.support_forces.push_back({v.x, v.y});
     if (!rq.ccx_recheck) continue;
-    BodyDeckSpec spec;
-    spec.title = fmt::format("{}: {} under the condensed contact forces at load {}", rq.name, gear_name[G.body],
-                             rq.loads[mid]);
-    spec.plane = rq.plane;
-    spec.thickness = rq.thickness;
-    spec.youngs_modulus = rq.youngs_modulus;
-    spec.poisson_ratio = rq.poisson_ratio;
-    spec.body = G.body;
-    spec.clamps = rq.clamps[G.body];
-    spec.store_matrix = false;
-    for (const auto& [node, v] : f)
-      if (v.x != 0 || v.y != 0) spec.loads.push_back({node, v.x, v.y}), spec.displacement_nodes.push_back(node);
-    CcxJob job = ccx_job(gear_name[G.body] + "_check", write_body_deck(*G.own_mesh, spec));
-    std::set<int> clamped_nodes;
-    for (const auto& d : cb.support_dofs) clamped_nodes.insert(d[0]);
-    const int nf = static_cast<int>(clamped_nodes.size());
-    job.expected = {{"displacements", "WATCH", 1.0, static_cast<int>(spec.displacement_nodes.size()), 3, true},
-                    {"forces", "FIXED", 1.0, nf, 3, true}};
-    const CcxRun run = run_ccx(job);
-    res.ccx_s += run.wall_s;
-    res.max_rss_kb = std::max(res.max_rss_kb, run.max_rss_kb);
-    const DatBlock& U = *run.dat.find("displacements", "WATCH", 1.0);
-    const Eigen::VectorXd u_body = cb.compliance * load;
-    for (std::size_t i = 0; i < U.ids.size(); ++i) {
-      const int k = cb.interest_index(U.ids[i]);
-      if (k < 0) continue;
-      const double ux = u_body[2 * k], uy = u_body[2 * k + 1];
-      du = std::max(du, std::hypot(U.values[i][0] - ux, U.values[i][1] - uy));
-      umax = std::max(umax, std::hypot(ux, uy));
-    }
-    const DatBlock& RF = *run.dat.find("forces", "FIXED", 1.0);
-    // ccx's RF is the internal force K u, also at a clamped dof that carries a contact load (a
-    // mortar row's slave node on the Hertz model's symmetry line): compare that, clamped dofs only.
-    std::map<std::array<int, 2>, double> rf;
-    for (std::size_t i = 0; i < RF.ids.size(); ++i)
-      for (int d = 0; d < 2; ++d) rf[{RF.ids[i], d + 1}] = RF.values[i][d];
-    for (std::size_t k = 0; k < cb.support_dofs.size(); ++k) {
-      const auto it = rf.find(cb.support_dofs[k]);
-      if (it == rf.end())
-        throw ToolError(fmt::format("ccx job '{}' printed no reaction at node {} (log: {})", job.name,
-                                    cb.support_dofs[k][0], (job.dir / "stdout.txt").string()));
-      const double mine = internal[static_cast<Eigen::Index>(k)];
-      dr = std::max(dr, std::abs(it->second - mine));
-      rmax = std::max(rmax, std::abs(mine));
-    }
+    std::map<int, std::array<double, 2>> loads;
+    for (const auto& [node, v] : f) loads[node] = {v.x, v.y};
+    const std::string check = gear_name[G.body] + "_check";
+    const CcxAgreement agreement =
+        ccx_agreement(*G.own_mesh, body_condensation(G.body), cb, loads, rq.name + " (" + check + ")", rq.dir / check);
+    res.ccx_s += agreement.wall_s;
+    res.max_rss_kb = std::max(res.max_rss_kb, agreement.max_rss_kb);
+    du = std::max(du, agreement.displacement_diff), umax = std::max(umax, agreement.displacement_max);
+    dr = std::max(dr, agreement.support_diff), rmax = std::max(rmax, agreement.support_max);
   }
   res.recheck_displacement = umax > 0 ? du / umax : 0;
   res.recheck_reaction = rmax > 0 ? dr / rmax : 0;
@@ -849,7 +805,6 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
                                 "path broken; logs in {})",
                                 rq.name, res.recheck_displacement, res.recheck_reaction, rq.dir.string()));
   res.wall_s = since(t_start);
-  (void)own_s;
   std::string log = fmt::format("# condensed contact solve: {}\n", rq.name);
   log += fmt::format("free dofs: {} {}, {} {}\n", gear_name[0], res.dofs_pinion, gear_name[1], res.dofs_wheel);
   log += rq.mortar ? fmt::format("slave rows: mortar (Gauss points facing the master within {:.0f} deg)\n",

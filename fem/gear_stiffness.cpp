@@ -79,16 +79,24 @@ std::pair<double, double> signed_distance(Point p, Point a, Point b, Point na = 
   return {side >= 0 ? dist : -dist, dist};
 }
 
-// Nodes of a surface and their tributary lengths (linear: L/2 per end; quadratic: L/6 per
-// corner, 2L/3 for the mid node — the consistent weights of a uniform pressure).
-std::map<int, double> tributary(const Mesh& m, const std::vector<meshing::Face>& faces) {
-  std::map<int, double> w;
+// Calls fn(element, its edge's nodes, end A, end B, chord length) for every edge of `faces`.
+template <class Fn>
+void for_each_edge(const Mesh& m, const std::vector<meshing::Face>& faces, Fn fn) {
   for (const auto& f : faces) {
     const auto& e = m.elements.at(f.element - 1);
     const auto en = edge_nodes(e.type, f.face);
     const auto& A = m.nodes.at(e.nodes[en.a] - 1);
     const auto& B = m.nodes.at(e.nodes[en.b] - 1);
-    const double L = std::hypot(B.x - A.x, B.y - A.y);
+    fn(e, en, A, B, std::hypot(B.x - A.x, B.y - A.y));
+  }
+}
+
+// Nodes of a surface and their tributary lengths (linear: L/2 per end; quadratic: L/6 per
+// corner, 2L/3 for the mid node — the consistent weights of a uniform pressure).
+std::map<int, double> tributary(const Mesh& m, const std::vector<meshing::Face>& faces) {
+  std::map<int, double> w;
+  for_each_edge(m, faces, [&](const meshing::Element& e, EdgeNodes en, const meshing::Node&, const meshing::Node&,
+                              double L) {
     if (en.mid < 0) {
       w[e.nodes[en.a]] += L / 2;
       w[e.nodes[en.b]] += L / 2;
@@ -97,7 +105,7 @@ std::map<int, double> tributary(const Mesh& m, const std::vector<meshing::Face>&
       w[e.nodes[en.b]] += L / 6;
       w[e.nodes[en.mid]] += 2 * L / 3;
     }
-  }
+  });
   return w;
 }
 
@@ -105,15 +113,11 @@ std::map<int, double> tributary(const Mesh& m, const std::vector<meshing::Face>&
 double chord_sagitta(const Mesh& m, const std::vector<meshing::Face>& faces, const std::array<double, 2>& x,
                      double rho) {
   double s = 0;
-  for (const auto& f : faces) {
-    const auto& e = m.elements.at(f.element - 1);
-    const auto en = edge_nodes(e.type, f.face);
-    const auto& A = m.nodes.at(e.nodes[en.a] - 1);
-    const auto& B = m.nodes.at(e.nodes[en.b] - 1);
-    const double L = std::hypot(B.x - A.x, B.y - A.y);
+  for_each_edge(m, faces, [&](const meshing::Element&, EdgeNodes, const meshing::Node& A, const meshing::Node& B,
+                              double L) {
     if (std::hypot(0.5 * (A.x + B.x) - x[0], 0.5 * (A.y + B.y) - x[1]) < 2 * L && rho > 0)
       s = std::max(s, L * L / (8 * rho));
-  }
+  });
   return s;
 }
 
@@ -421,44 +425,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       cr.bodies[1] = {&bodies->body[1], &bodies->mesh.body[1], model.body_rotation[1], model.wheel_centre,
                       pinion_nodes};
     }
-    if (wear_depth)  // the wear depth of every node of a drive flank, as a separation
-      for (std::size_t i = 0; i < model.pairs.size(); ++i)
-        for (int body = 0; body < 2; ++body) {
-          const std::string& flank = body == 0 ? model.pairs[i].pinion_surface : model.pairs[i].wheel_surface;
-          const std::string tip = fmt::format("{}_tip_{}", body == 0 ? "pinion" : "wheel", model.pairs[i].pair);
-          const auto& centre = body == 0 ? model.pinion_centre : model.wheel_centre;
-          // The root curve below the involute start carries the depth the flank ends with,
-          // tapered to zero along it, as the worn outline does (the surface runs root to tip, so
-          // its last node is the involute start; chord length for arc length).
-          const std::string root = fmt::format("{}_root_{}", body == 0 ? "pinion" : "wheel", model.pairs[i].pair);
-          if (auto it = mesh.surfaces.find(root); it != mesh.surfaces.end() && !it->second.empty()) {
-            const auto& last = mesh.elements.at(it->second.back().element - 1);
-            const auto el = edge_nodes(last.type, it->second.back().face);
-            const auto& A = mesh.nodes.at(last.nodes[el.a] - 1);
-            const auto& B = mesh.nodes.at(last.nodes[el.b] - 1);
-            const auto& lip = std::hypot(A.x - centre[0], A.y - centre[1]) > std::hypot(B.x - centre[0], B.y - centre[1]) ? A : B;
-            for (const auto& f : it->second) {
-              const auto& e = mesh.elements.at(f.element - 1);
-              const auto en = edge_nodes(e.type, f.face);
-              for (int k : {en.a, en.b}) {
-                const auto& n = mesh.nodes.at(e.nodes[k] - 1);
-                cr.separation[e.nodes[k]] = wear_depth->at_root(body, std::hypot(n.x - lip.x, n.y - lip.y));
-              }
-            }
-          }
-          for (const auto* name : {&flank, &tip}) {
-            auto it = mesh.surfaces.find(*name);
-            if (it == mesh.surfaces.end()) continue;
-            for (const auto& f : it->second) {
-              const auto& e = mesh.elements.at(f.element - 1);
-              const auto en = edge_nodes(e.type, f.face);
-              for (int k : {en.a, en.b}) {
-                const auto& n = mesh.nodes.at(e.nodes[k] - 1);
-                cr.separation[e.nodes[k]] = wear_depth->at_radius(body, std::hypot(n.x - centre[0], n.y - centre[1]));
-              }
-            }
-          }
-        }
+    if (wear_depth) cr.separation = wear_depth->separations(model);
     const CondensedResult cres = solve_condensed(mesh, cr);
     r.warnings.insert(r.warnings.end(), cres.warnings.begin(), cres.warnings.end());
     r.nodes = static_cast<int>(mesh.nodes.size());

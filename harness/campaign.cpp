@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "fem/ccx_runner.h"
 #include "fem/gci.h"
 #include "fem/gear_stiffness.h"
 #include "harness/case_file.h"
@@ -30,39 +31,14 @@ using nlohmann::json;
 
 namespace {
 
-std::string first_line_of(const std::vector<std::string>& argv, const std::string& needle) {
-  const fs::path tmp = fs::temp_directory_path() / fmt::format("gearval_version_{}.txt", ::getpid());
-  ProcessSpec spec;
-  spec.argv = argv;
-  spec.stdout_path = tmp;
-  spec.timeout_s = 30;
-  std::string found = "unavailable";
-  try {
-    run_process(spec);
-    std::istringstream in(read_file(tmp));
-    std::string line;
-    while (std::getline(in, line))
-      if (needle.empty() || line.find(needle) != std::string::npos) {
-        found = line;
-        break;
-      }
-  } catch (const std::exception&) {
-  }
-  std::error_code ec;
-  fs::remove(tmp, ec);
-  return found;
-}
-
 std::string number_arg(double x) { return format_number(x); }
 
 }  // namespace
 
 std::string tool_versions() {
   static const std::string versions = [] {
-    const char* ccx = std::getenv("GEARVAL_CCX");
-    const std::string ccx_line = first_line_of({ccx ? ccx : "ccx", "-v"}, "Version");
-    const std::string gmsh_line = first_line_of({"gmsh", "--version"}, "");
-    return fmt::format("ccx: {}; gmsh: {}; gearval model {}", ccx_line, gmsh_line,
+    return fmt::format("ccx: {}; gmsh: {}; gearval model {}", fem::ccx_version(),
+                       first_output_line({"gmsh", "--version"}, ""),
                        GEARVAL_MODEL_VERSION);
   }();
   return versions;

@@ -660,6 +660,32 @@ class PairLayout {
   double involute_end_p_ = 0, involute_end_w_ = 0;
 };
 
+// The model's frame, kinematics, contact pairs and wear closure at pinion rotation theta (no mesh
+// yet), with the closure's wheel turn and the line-of-action hits of the pairs on the flanks.
+struct Placement {
+  GearPairModel model;
+  double turn = 0;
+  std::vector<PairLayout::Hit> hits_p, hits_w;
+};
+Placement start_model(const PairLayout& layout, double theta, const std::vector<std::string>& warnings) {
+  Placement at;
+  GearPairModel& model = at.model;
+  model.theta = theta;
+  model.theta_reduced = layout.pair().reduce(theta);
+  model.pinion_centre = layout.centre(0);
+  model.wheel_centre = layout.centre(1);
+  model.pinion_base_radius = layout.gp().base_radius;
+  model.wheel_base_radius = layout.gw().base_radius;
+  model.warnings = warnings;
+  const double th = model.theta_reduced;
+  model.pairs = layout.contact_pairs(th, model.warnings);
+  at.turn = layout.closure_turn(th, model.pairs, at.hits_p, at.hits_w);
+  model.wear_closure = at.turn * layout.gw().base_radius;
+  model.wheel_rotation = -th * static_cast<double>(layout.gp().teeth) / layout.gw().teeth + at.turn;
+  model.body_rotation = {th, model.wheel_rotation};
+  return at;
+}
+
 void check_request(const MeshSettings& st, const std::string& context) {
   if (st.level < 0 || st.level > 12)
     throw InputError(fmt::format("{}: mesh level {} outside [0, 12]", context, st.level));
@@ -730,21 +756,10 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
   const PairLayout layout(params, st, request.wear, context);
   const analytic::GearPair& pair = layout.pair();
 
-  GearPairModel model;
-  model.theta = request.theta;
-  model.theta_reduced = pair.reduce(request.theta);
-  model.pinion_centre = layout.centre(0);
-  model.wheel_centre = layout.centre(1);
-  model.pinion_base_radius = layout.gp().base_radius;
-  model.wheel_base_radius = layout.gw().base_radius;
-  for (const auto& w : pair.warnings()) model.warnings.push_back(w);
-  const double th = model.theta_reduced;
-  model.pairs = layout.contact_pairs(th, model.warnings);
-  std::vector<PairLayout::Hit> hits_p, hits_w;
-  const double turn = layout.closure_turn(th, model.pairs, hits_p, hits_w);
-  model.wear_closure = turn * layout.gw().base_radius;
-  model.wheel_rotation = -th * static_cast<double>(layout.gp().teeth) / layout.gw().teeth + turn;
-  model.body_rotation = {th, model.wheel_rotation};
+  Placement at = start_model(layout, request.theta, pair.warnings());
+  GearPairModel& model = at.model;
+  const double th = model.theta_reduced, turn = at.turn;
+  const auto &hits_p = at.hits_p, &hits_w = at.hits_w;
 
   OutlineSpec sp = layout.outline_spec(0, th, turn, true), sw = layout.outline_spec(1, th, turn, true);
   for (OutlineSpec* s : {&sp, &sw})
@@ -788,7 +803,7 @@ GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
   measure(model, layout.d(), context);
   model.quality = mesh_quality(model.mesh);
   check_quality(model.quality, context);
-  return model;
+  return std::move(at.model);
 }
 
 GearBodies build_gear_bodies(const analytic::GearPairParameters& params, const BodyMeshRequest& request,
@@ -898,22 +913,8 @@ GearPairModel place_gear_bodies(const GearBodies& bodies, double theta, const an
   if (bodies.worn_geometry && !wear)
     throw InputError(fmt::format("{}: worn gear bodies placed without their wear state", context));
   const PairLayout layout(bodies.params, bodies.settings, wear, context);
-  const analytic::GearPair& pair = layout.pair();
-  GearPairModel model;
-  model.theta = theta;
-  model.theta_reduced = pair.reduce(theta);
-  model.pinion_centre = layout.centre(0);
-  model.wheel_centre = layout.centre(1);
-  model.pinion_base_radius = layout.gp().base_radius;
-  model.wheel_base_radius = layout.gw().base_radius;
-  model.warnings = bodies.warnings;
-  const double th = model.theta_reduced;
-  model.pairs = layout.contact_pairs(th, model.warnings);
-  std::vector<PairLayout::Hit> hits_p, hits_w;
-  const double turn = layout.closure_turn(th, model.pairs, hits_p, hits_w);
-  model.wear_closure = turn * layout.gw().base_radius;
-  model.wheel_rotation = -th * static_cast<double>(layout.gp().teeth) / layout.gw().teeth + turn;
-  model.body_rotation = {th, model.wheel_rotation};
+  Placement at = start_model(layout, theta, bodies.warnings);
+  GearPairModel& model = at.model;
   GearMesh gm[2];
   for (int b = 0; b < 2; ++b) {
     const Mesh& m = bodies.body[b];
@@ -934,7 +935,7 @@ GearPairModel place_gear_bodies(const GearBodies& bodies, double theta, const an
   q.max_aspect_ratio = std::max(q0.max_aspect_ratio, q1.max_aspect_ratio);
   q.min_signed_area = std::min(q0.min_signed_area, q1.min_signed_area);
   q.min_jacobian_ratio = std::min(q0.min_jacobian_ratio, q1.min_jacobian_ratio);
-  return model;
+  return std::move(at.model);
 }
 
 struct FlankWearDepth::Gear {
@@ -966,6 +967,33 @@ double FlankWearDepth::at_roll(int body, double roll) const {
 double FlankWearDepth::at_root(int body, double s) const {
   const Gear& g = *gear_.at(body);
   return root_wear_depth(g.wear, *g.tp, s);
+}
+
+std::map<int, double> FlankWearDepth::separations(const GearPairModel& model) const {
+  const Mesh& m = model.mesh;
+  std::map<int, double> out;
+  auto corner_nodes = [&](const Face& f) {
+    const Element& e = m.elements.at(f.element - 1);
+    return std::array<int, 2>{e.nodes[f.face - 1], e.nodes[f.face % corners(e.type)]};
+  };
+  auto distance = [&](int id, const Point2& p) { return std::hypot(m.nodes[id - 1].x - p[0], m.nodes[id - 1].y - p[1]); };
+  for (const auto& cp : model.pairs)
+    for (int body = 0; body < 2; ++body) {
+      const std::string gear = body == 0 ? "pinion" : "wheel";
+      const Point2 centre = body == 0 ? model.pinion_centre : model.wheel_centre;
+      if (auto it = m.surfaces.find(fmt::format("{}_root_{}", gear, cp.pair)); it != m.surfaces.end() && !it->second.empty()) {
+        const auto [a, b] = corner_nodes(it->second.back());  // faces run root to tip
+        const int lip = distance(a, centre) > distance(b, centre) ? a : b;
+        const Point2 at{m.nodes[lip - 1].x, m.nodes[lip - 1].y};
+        for (const Face& f : it->second)
+          for (int id : corner_nodes(f)) out[id] = at_root(body, distance(id, at));
+      }
+      for (const std::string& name : {fmt::format("{}_flank_{}", gear, cp.pair), fmt::format("{}_tip_{}", gear, cp.pair)})
+        if (auto it = m.surfaces.find(name); it != m.surfaces.end())
+          for (const Face& f : it->second)
+            for (int id : corner_nodes(f)) out[id] = at_radius(body, distance(id, centre));
+    }
+  return out;
 }
 
 double FlankWearDepth::at_radius(int body, double radius) const {

@@ -29,6 +29,7 @@
 #include <array>
 #include <memory>
 #include <limits>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -159,6 +160,10 @@ class FlankWearDepth {
   double at_roll(int body, double roll) const;
   // On the drive-side root curve, `s` [m] of arc below the involute start (root_wear_depth).
   double at_root(int body, double s) const;
+  // The depth at every corner node of the model's drive-side contact surfaces (node id -> [m]):
+  // flank and tip nodes at the roll of their radius, root nodes by their distance from the
+  // involute start (the root surface's outermost node; chord for arc length).
+  std::map<int, double> separations(const GearPairModel& model) const;
 
  private:
   struct Gear;

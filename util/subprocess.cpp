@@ -1,5 +1,7 @@
 #include "util/subprocess.h"
 
+#include "util/atomic_file.h"
+
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
@@ -8,10 +10,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <deque>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <thread>
 
@@ -110,6 +114,31 @@ std::string tail_lines(const std::filesystem::path& file, int lines) {
   std::string out;
   for (const auto& l : last) out += (out.empty() ? "" : " | ") + l;
   return out;
+}
+
+std::string first_output_line(const std::vector<std::string>& argv, const std::string& needle) {
+  static std::atomic<int> serial{0};
+  const auto tmp = std::filesystem::temp_directory_path() /
+                   ("gearval_output_" + std::to_string(::getpid()) + "_" + std::to_string(serial++) + ".txt");
+  ProcessSpec spec;
+  spec.argv = argv;
+  spec.stdout_path = tmp;
+  spec.timeout_s = 30;
+  std::string found = "unavailable";
+  try {
+    run_process(spec);
+    std::istringstream in(read_file(tmp));
+    std::string line;
+    while (std::getline(in, line))
+      if (needle.empty() || line.find(needle) != std::string::npos) {
+        found = line;
+        break;
+      }
+  } catch (const std::exception&) {
+  }
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  return found;
 }
 
 }  // namespace gearval

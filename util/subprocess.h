@@ -29,6 +29,10 @@ struct ProcessSpec {
 // Throws std::runtime_error only if the process cannot be started at all.
 ProcessResult run_process(const ProcessSpec& spec);
 
+// The first line a command prints (stdout) that contains `needle` ("" = the first line), or
+// "unavailable" if it cannot run or prints none: tool versions for cache keys.
+std::string first_output_line(const std::vector<std::string>& argv, const std::string& needle);
+
 // Absolute path of the running executable (/proc/self/exe).
 std::filesystem::path self_executable();
 

@@ -58,6 +58,16 @@ void check_against_gold(const gearval::CsvData& now, const gearval::CsvData& gol
   }
 }
 
+// Two reviewed gold files of the same positions agree in k within `tolerance` and in the FE zones.
+void check_golds_agree(const gearval::CsvData& a, const gearval::CsvData& b, double tolerance, const char* what) {
+  REQUIRE(a.rows.size() == b.rows.size());
+  for (std::size_t i = 0; i < b.rows.size(); ++i) {
+    INFO(what << ": row " << i << " theta " << b.rows[i][b.column("theta_rad")]);
+    CHECK(a.number(i, "k_N_per_m") == gearval::test::near(b.number(i, "k_N_per_m"), tolerance));
+    CHECK(a.rows[i][a.column("zone_fe")] == b.rows[i][b.column("zone_fe")]);
+  }
+}
+
 }  // namespace
 
 TEST_CASE("FE regression against gold values: condensed contact, the default (chen2021_c025, level 0)",
@@ -96,13 +106,7 @@ TEST_CASE("FE regression against gold values: condensed contact on a mesh per po
   check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
   const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
   CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);
-  const auto placed = read_gold("chen2021_c025_L0_condensed.csv");
-  REQUIRE(placed.rows.size() == gold.rows.size());
-  for (std::size_t i = 0; i < gold.rows.size(); ++i) {
-    INFO("placed gold against the per-position gold: row " << i);
-    CHECK(placed.number(i, "k_N_per_m") == gearval::test::near(gold.number(i, "k_N_per_m"), 5e-3));
-    CHECK(placed.rows[i][placed.column("zone_fe")] == gold.rows[i][gold.column("zone_fe")]);
-  }
+  check_golds_agree(read_gold("chen2021_c025_L0_condensed.csv"), gold, 5e-3, "placed gold against the per-position gold");
 }
 
 TEST_CASE("FE regression against gold values: ccx penalty contact, and the condensed default agrees with it "
@@ -115,13 +119,7 @@ TEST_CASE("FE regression against gold values: ccx penalty contact, and the conde
   const auto gold = read_gold("chen2021_c025_L0.csv");
   const fs::path out = solve("regression_ccx", " --contact-solver ccx");
   check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
-  const auto condensed = read_gold("chen2021_c025_L0_condensed.csv");
-  REQUIRE(condensed.rows.size() == gold.rows.size());
-  for (std::size_t i = 0; i < gold.rows.size(); ++i) {
-    INFO("condensed gold against ccx: row " << i << " theta " << gold.rows[i][gold.column("theta_rad")]);
-    CHECK(condensed.number(i, "k_N_per_m") == gearval::test::near(gold.number(i, "k_N_per_m"), 1e-2));
-    CHECK(condensed.rows[i][condensed.column("zone_fe")] == gold.rows[i][gold.column("zone_fe")]);
-  }
+  check_golds_agree(read_gold("chen2021_c025_L0_condensed.csv"), gold, 1e-2, "condensed gold against ccx");
 }
 
 TEST_CASE("Condensed contact with node-to-segment rows agrees with ccx's contact (chen2021_c025, level 0)",
