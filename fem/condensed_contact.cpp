@@ -550,7 +550,11 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   // keep it linear in u about that projection, and solve again until no contact point moves.
   {
     const std::size_t t = rq.loads.size() / 2;
+    // Every constraint searches the whole other surface: each node's deformed position and each
+    // surface's vertex pseudo-normals are computed once per pass.
+    std::map<int, Vec> deformed[2];
     auto position = [&](int node, int body) {
+      if (auto it = deformed[body].find(node); it != deformed[body].end()) return it->second;
       const GearSystem& G = gear[body];
       const int k = G.interest.at(node);
       Vec p = X(node);
@@ -559,8 +563,10 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const Vec r = rot(node);
         p.x += qp[t].rotation * r.x, p.y += qp[t].rotation * r.y;
       }
+      deformed[body].emplace(node, p);
       return p;
     };
+    std::map<const std::vector<std::array<int, 2>>*, std::map<int, Vec>> pseudo_of;
     std::vector<double> in_contact(np, 0.0);
     for (std::size_t j = 0; j < active.size(); ++j) in_contact[active[j]] = qp[t].force[static_cast<Eigen::Index>(j)];
     double shift = 0;  // largest move of a contact's master point (undeformed coordinates) [m]
@@ -570,12 +576,13 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       const auto& cp = rq.pairs[c.pair];
       const int mb = 1 - c.slave_body;
       const auto& edges = edges_of_surface.at(c.slave_body == cp.slave_body ? cp.master_surface : cp.slave_surface);
-      std::map<int, Vec> pseudo;
-      for (const auto& [a, b] : edges) {
-        const Vec A = position(a, mb), B = position(b, mb);
-        const double L = std::hypot(B.x - A.x, B.y - A.y);
-        for (int v : {a, b}) pseudo[v].x += (B.y - A.y) / L, pseudo[v].y -= (B.x - A.x) / L;
-      }
+      std::map<int, Vec>& pseudo = pseudo_of[&edges];
+      if (pseudo.empty())
+        for (const auto& [a, b] : edges) {
+          const Vec A = position(a, mb), B = position(b, mb);
+          const double L = std::hypot(B.x - A.x, B.y - A.y);
+          for (int v : {a, b}) pseudo[v].x += (B.y - A.y) / L, pseudo[v].y -= (B.x - A.x) / L;
+        }
       const Vec S = position(c.slave, c.slave_body);
       double best = std::numeric_limits<double>::infinity();
       for (const auto& [a, b] : edges) {
@@ -681,7 +688,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   // master vertex whose edges turn).
   {
     const std::size_t t = rq.loads.size() / 2;
+    std::map<int, Vec> displaced[2];  // once per node: every check searches a whole surface
     auto disp = [&](int node, int body) {
+      if (auto it = displaced[body].find(node); it != displaced[body].end()) return it->second;
       const GearSystem& G = gear[body];
       const int k = G.interest.at(node);
       Vec u{G.X.row(2 * k).dot(qp[t].force), G.X.row(2 * k + 1).dot(qp[t].force)};
@@ -689,6 +698,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const Vec r = rot(node);
         u.x += qp[t].rotation * r.x, u.y += qp[t].rotation * r.y;
       }
+      displaced[body].emplace(node, u);
       return u;
     };
     // Signed distance of node `node` (on body `body`) to the deformed polyline `surface` of the

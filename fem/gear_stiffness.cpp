@@ -339,8 +339,12 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   std::vector<Edge> coast_w;
   {
     std::set<std::pair<int, int>> wsel;
+    // No wheel boundary point lies beyond its tip circle: a pinion node farther than that plus the
+    // watch distance from the wheel centre cannot be near it (skips most of the pinion's outline).
+    const double reach = pair.wheel().tip_radius * (1 + 1e-9) + watch;
     for (int n : pin_boundary) {
       if (drive_nodes.count(n)) continue;
+      if (std::hypot(P(n).x - model.wheel_centre[0], P(n).y - model.wheel_centre[1]) > reach) continue;
       bool near = false;
       // All wheel boundary edges, drive flanks included: the sign must come from the truly
       // nearest boundary feature (a non-drive edge alone gave false overlaps beside the wheel tip).

@@ -65,6 +65,41 @@ std::function<Point2(double)> worn_root_curve(std::function<Point2(double)> root
 
 }  // namespace
 
+// Splits a root curve where it crosses `radius` about `centre`: the piece outside (towards the
+// involute start) is meshed at the corner size and goes into `out` first if it comes first; `c`
+// keeps the rest. Nothing happens if the curve does not cross it between its samples.
+void split_at_radius(OutlineCurve& c, const Point2& centre, double radius, std::vector<OutlineCurve>& out) {
+  const std::size_t n = c.points.size();
+  if (n < 3) return;
+  auto outside = [&](std::size_t i) { return std::hypot(c.points[i][0] - centre[0], c.points[i][1] - centre[1]) >= radius; };
+  std::size_t k = 0;  // the shared sample
+  bool front = false;
+  if (outside(0) && !outside(n - 1)) {
+    while (k + 1 < n && outside(k + 1)) ++k;
+    ++k;
+    front = true;
+  } else if (outside(n - 1) && !outside(0)) {
+    k = n - 1;
+    while (k > 0 && outside(k - 1)) --k;
+    --k;
+  } else {
+    if (outside(0)) c.corner_refine = true;  // wholly outside
+    return;
+  }
+  if (k == 0 || k + 1 >= n) {
+    c.corner_refine = true;
+    return;
+  }
+  OutlineCurve a = c, b = c;
+  a.points.assign(c.points.begin(), c.points.begin() + static_cast<long>(k) + 1);
+  a.params.assign(c.params.begin(), c.params.begin() + static_cast<long>(k) + 1);
+  b.points.assign(c.points.begin() + static_cast<long>(k), c.points.end());
+  b.params.assign(c.params.begin() + static_cast<long>(k), c.params.end());
+  (front ? a : b).corner_refine = true;
+  out.push_back(std::move(a));
+  c = std::move(b);
+}
+
 double root_wear_depth(const FlankWearProfile& wear, const analytic::ToothProfile& tp, double s) {
   if (wear.empty() || s < 0) return 0;
   const double xi_lo = tp.involute_roll_min(), h0 = wear.depth(xi_lo), length = wear.taper_length();
@@ -489,12 +524,14 @@ GearOutline build_outline(const OutlineSpec& spec) {
         local = worn_root_curve(local, seg.param.front(), seg.param.back(), tp.involute_normal(xi_lo),
                                 h_lo, dh_ds, wear->taper_length());
       }
+      const bool first = first_root;
       first_root = false;
       c.exact = [local, glob](double p) { return glob(local(p)); };
       for (std::size_t i = 0; i < seg.points.size(); ++i) {
         c.params.push_back(seg.param[i]);
         c.points.push_back(worn_root ? c.exact(seg.param[i]) : glob(seg.points[i]));
       }
+      if (first && surfaced && spec.corner_root_radius > 0) split_at_radius(c, C, spec.corner_root_radius, out.curves);
       out.curves.push_back(std::move(c));
     }
     // Root arc to the next present tooth.

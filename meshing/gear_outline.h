@@ -97,6 +97,10 @@ struct OutlineSpec {
   // Roll ranges of those drive flanks meshed at the corner size (where the other gear's tip
   // corner passes over the rotations of a mesh period); the flank is split at their ends.
   std::vector<std::pair<double, double>> corner_roll_ranges;
+  // The drive-side root curve of those teeth from the involute start down to this radius [m] at the
+  // corner size too (an undercut whose involute starts above the lowest point of contact: the
+  // other gear's tip corner bears on the root curve there); 0 = none.
+  double corner_root_radius = 0;
 };
 
 // A circular round of radius rho tangent to the upper (drive) flank X(xi) and to the tip circle,

@@ -835,6 +835,9 @@ GearBodies build_gear_bodies(const analytic::GearPairParameters& params, const B
       const double s0 = 0.5 * rb * lowest * lowest, below = corner_trace_below * params.module;
       const double lo = std::sqrt(std::max(0.0, 2 * (s0 - below) / rb)), hi = std::sqrt(2 * (s0 + 0.1 * below) / rb);
       s.corner_roll_ranges.push_back({lo, hi});
+      // Below the involute start the corner bears on the undercut root curve: down to the radius
+      // of the stretch's lower end.
+      if (lo < layout.tp(b).involute_roll_min()) s.corner_root_radius = rb * std::sqrt(1 + lo * lo);
     }
     try {
       outline[b] = build_outline(s);
