@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <sys/resource.h>
+
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -437,6 +439,14 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     r.penalty = std::numeric_limits<double>::infinity();  // exact contact
     r.solve_s = cres.wall_s;
     r.max_rss_kb = cres.max_rss_kb;
+    if (bodies) {
+      // No ccx runs here: the peak is this process's own (the bodies in memory), or the ccx runs
+      // that built them if this solve waited for that.
+      rusage self{};
+      if (::getrusage(RUSAGE_SELF, &self) == 0) r.max_rss_kb = std::max(r.max_rss_kb, static_cast<long>(self.ru_maxrss));
+      if (!bodies->from_store && r.body_s > 0.5 * bodies->wall_s)
+        for (const auto& b : bodies->body) r.max_rss_kb = std::max(r.max_rss_kb, b.max_rss_kb);
+    }
     r.rotation_low = cres.states[0].amplitude;
     r.rotation = cres.states[1].amplitude;
     r.rotation_high = cres.states[2].amplitude;
