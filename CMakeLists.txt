@@ -23,6 +23,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(Gmsh REQUIRED)
 find_package(CHOLMOD REQUIRED)
+find_package(LAPACK REQUIRED)
 
 # Reports run with the system interpreter: the one on PATH may lack matplotlib.
 set(GEARVAL_PYTHON "/usr/bin/python3" CACHE FILEPATH "Python interpreter with matplotlib")

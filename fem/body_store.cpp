@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -115,6 +116,9 @@ std::shared_ptr<CondensedGears> build(const Case& c, const BodyRequest& rq, cons
   mr.timeout_seconds = c.fem.timeout;
   p->mesh = meshing::build_gear_bodies(c.gear, mr, c.name);
   p->mesh_s = p->mesh.mesh_seconds;
+  fs::create_directories(rq.work);
+  for (int b = 0; b < 2; ++b)
+    write_file_atomic(rq.work / (b == 0 ? "pinion_mesh.log" : "wheel_mesh.log"), p->mesh.mesh_log[b]);
   const analytic::GearPair pair(c.gear);
   // Watch reach: the coast-side check looks 0.05 m around the pinion's boundary nodes.
   const double reach = 0.1 * c.gear.module;
@@ -137,8 +141,8 @@ std::shared_ptr<CondensedGears> build(const Case& c, const BodyRequest& rq, cons
       bc.threads = c.fem.threads;
       bc.timeout_s = c.fem.timeout;
       bc.keep_heap = c.fem.ccx_keep_heap;
+      bc.check = true;
       p->body[b] = condense_body(p->mesh.body[b], bc);
-      check_condensed_body(p->mesh.body[b], bc, p->body[b], rq.work / (gear + "_check"));
     } catch (...) {
       failed[b] = std::current_exception();
     }
@@ -155,13 +159,16 @@ std::shared_ptr<CondensedGears> build(const Case& c, const BodyRequest& rq, cons
   for (int b = 0; b < 2; ++b) {
     const CondensedBody& cb = p->body[b];
     log += fmt::format("{}: {} nodes, {} elements, {} free dofs, {} load nodes, {} nodes of interest; ccx {:.2f} s "
-                       "(max RSS {:.0f} MB), reading the matrix {:.2f} s, factorisation {:.2f} s, condensation {:.2f} s; ccx check {:.2f} s: "
+                       "(max RSS {:.0f} MB), reading the matrix {:.2f} s, factorisation {:.2f} s, condensation {:.2f} s; ccx's static check (in the same run): "
                        "displacements {:.2e}, support forces {:.2e} of the largest\n",
                        b == 0 ? "pinion" : "wheel", p->mesh.body[b].nodes.size(), p->mesh.body[b].elements.size(),
                        cb.free_dofs, cb.load_nodes.size(), cb.interest_nodes.size(), cb.ccx_s, cb.max_rss_kb / 1024.0,
-                       cb.read_s, cb.factor_s, cb.condense_s, cb.check_s, cb.check_displacement, cb.check_reaction);
+                       cb.read_s, cb.factor_s, cb.condense_s, cb.check_displacement, cb.check_reaction);
   }
-  log += fmt::format("total {:.2f} s\n", p->wall_s);
+  struct rusage self {};
+  ::getrusage(RUSAGE_SELF, &self);
+  log += fmt::format("total {:.2f} s; gearval's own peak resident memory so far {:.0f} MB\n", p->wall_s,
+                     static_cast<double>(self.ru_maxrss) / 1024.0);
   write_file_atomic(rq.work / "bodies.txt", log);
   std::fprintf(stderr, "gearval fem: condensed the gear bodies of %s at level %d in %.1f s (%zu + %zu nodes)\n",
                c.name.c_str(), rq.level, p->wall_s, p->mesh.body[0].nodes.size(), p->mesh.body[1].nodes.size());

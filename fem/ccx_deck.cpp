@@ -274,19 +274,17 @@ std::string write_body_deck(const meshing::Mesh& mesh, const BodyDeckSpec& spec)
   }
   write_material(o, spec.youngs_modulus, spec.poisson_ratio, spec.thickness, spec.store_matrix);
   // The stored matrix keeps the fixed nodes' rows (the caller clamps them and takes the
-  // reactions from them): ccx stores without factorising, so the free body is no problem.
-  if (!spec.store_matrix) {
+  // reactions from them): ccx stores without factorising, so the free body is no problem. With
+  // loads as well, a clamped static step comes first (the check of the matrix path, in the same
+  // run) and the matrix step drops its clamp.
+  const bool static_step = !spec.store_matrix || !spec.loads.empty();
+  if (static_step) {
     o += "*BOUNDARY\n";
     for (std::size_t k = 0; k < clamped.size(); ++k) {
       const auto& cl = spec.clamps[k];
       if (cl.x || cl.y) o += fmt::format("CLAMP{}, {}, {}\n", k + 1, cl.x ? 1 : 2, cl.y ? 2 : 1);
     }
-  }
-  o += "*STEP\n";
-  if (spec.store_matrix) {
-    o += "*FREQUENCY, SOLVER=MATRIXSTORAGE\n1\n";
-  } else {
-    o += "*STATIC\n";
+    o += "*STEP\n*STATIC\n";
     if (!spec.loads.empty()) o += "*CLOAD\n";
     for (const auto& l : spec.loads) {
       check_node(l.node, "loaded");
@@ -294,6 +292,11 @@ std::string write_body_deck(const meshing::Mesh& mesh, const BodyDeckSpec& spec)
     }
     if (!spec.displacement_nodes.empty()) o += "*NODE PRINT, NSET=WATCH\nU\n";
     o += "*NODE PRINT, NSET=FIXED, TOTALS=YES\nRF\n";
+  }
+  if (spec.store_matrix) {
+    if (static_step) o += "*END STEP\n*STEP\n*BOUNDARY, OP=NEW\n";
+    else o += "*STEP\n";
+    o += "*FREQUENCY, SOLVER=MATRIXSTORAGE\n1\n";
   }
   o += "*END STEP\n";
   return o;

@@ -84,7 +84,9 @@ struct BodyDeckSpec {
   double thickness = 0, youngs_modulus = 0, poisson_ratio = 0;  // [m], [Pa], [-]
   int body = 0;
   std::vector<Clamp> clamps;
-  bool store_matrix = true;           // false: static step under `loads`
+  // store_matrix: a step storing the unclamped stiffness; `loads`: a clamped static step under
+  // them (before the matrix step if both).
+  bool store_matrix = true;
   std::vector<NodalLoad> loads;
   std::vector<int> displacement_nodes;  // printed as NSET=WATCH
 };

@@ -18,6 +18,15 @@
 #include "util/binary_image.h"
 #include "util/error.h"
 
+extern "C" {  // LAPACK / BLAS (OpenBLAS, as CHOLMOD's)
+void dpotri_(const char* uplo, const int* n, double* a, const int* lda, int* info);
+void dgemm_(const char* ta, const char* tb, const int* m, const int* n, const int* k, const double* alpha,
+            const double* a, const int* lda, const double* b, const int* ldb, const double* beta, double* c,
+            const int* ldc);
+void dtrsm_(const char* side, const char* uplo, const char* ta, const char* diag, const int* m, const int* n,
+            const double* alpha, const double* a, const int* lda, double* b, const int* ldb);
+}
+
 namespace gearval::fem {
 
 namespace {
@@ -66,6 +75,60 @@ CcxJob body_job(const BodyCondensation& rq, const std::string& name, const std::
   return job;
 }
 
+// The static step of a body job under `loads` (node -> force [N], zero forces skipped): the
+// loaded nodes are watched, the clamped nodes' reactions printed; the job expects both blocks.
+void add_static_step(const meshing::Mesh& mesh, const BodyCondensation& rq,
+                     const std::map<int, std::array<double, 2>>& loads, BodyDeckSpec& spec, CcxJob& job) {
+  for (const auto& [node, f] : loads) {
+    if (f[0] == 0 && f[1] == 0) continue;
+    spec.loads.push_back({node, f[0], f[1]});
+    spec.displacement_nodes.push_back(node);
+  }
+  std::set<int> clamped;
+  for (const auto& cl : rq.clamps)
+    if (auto it = mesh.node_sets.find(cl.set); it != mesh.node_sets.end()) clamped.insert(it->second.begin(), it->second.end());
+  job.deck = write_body_deck(mesh, spec);
+  job.expected = {{"displacements", "WATCH", 1.0, static_cast<int>(spec.displacement_nodes.size()), 3, true},
+                  {"forces", "FIXED", 1.0, 1, 3, true}};
+}
+
+// ccx's static solution (the first step's blocks in `dat`) against the block's under `loads`.
+CcxAgreement agreement(const DatFile& dat, const CondensedBody& b, const std::map<int, std::array<double, 2>>& loads,
+                       const CcxJob& job) {
+  Eigen::VectorXd load = Eigen::VectorXd::Zero(b.compliance.cols());
+  for (const auto& [node, f] : loads) {
+    if (f[0] == 0 && f[1] == 0) continue;
+    const int l = b.load_index(node);
+    if (l < 0) throw InputError(fmt::format("{}: node {} carries no condensed load", job.name, node));
+    load[2 * l] += f[0], load[2 * l + 1] += f[1];
+  }
+  CcxAgreement a;
+  const Eigen::VectorXd u = b.compliance * load, internal = b.support * load;
+  const DatBlock& U = *dat.find("displacements", "WATCH", 1.0);
+  for (std::size_t i = 0; i < U.ids.size(); ++i) {
+    const int k = b.interest_index(U.ids[i]);
+    if (k < 0) continue;
+    a.displacement_diff = std::max(a.displacement_diff, std::hypot(U.values[i][0] - u[2 * k], U.values[i][1] - u[2 * k + 1]));
+    a.displacement_max = std::max(a.displacement_max, std::hypot(u[2 * k], u[2 * k + 1]));
+  }
+  // ccx's RF is the internal force K u, also at a clamped dof that carries a load (a mortar row's
+  // slave node on the Hertz model's symmetry line): compared with K_cf u, clamped dofs only.
+  std::map<std::array<int, 2>, double> rf;
+  const DatBlock& RF = *dat.find("forces", "FIXED", 1.0);
+  for (std::size_t i = 0; i < RF.ids.size(); ++i)
+    for (int d = 0; d < 2; ++d) rf[{RF.ids[i], d + 1}] = RF.values[i][d];
+  for (std::size_t k = 0; k < b.support_dofs.size(); ++k) {
+    const auto it = rf.find(b.support_dofs[k]);
+    if (it == rf.end())
+      throw ToolError(fmt::format("ccx job '{}' printed no reaction at node {} (log: {})", job.name,
+                                  b.support_dofs[k][0], (job.dir / "stdout.txt").string()));
+    const double mine = internal[static_cast<Eigen::Index>(k)];
+    a.support_diff = std::max(a.support_diff, std::abs(it->second - mine));
+    a.support_max = std::max(a.support_max, std::abs(mine));
+  }
+  return a;
+}
+
 }  // namespace
 
 int CondensedBody::interest_index(int node) const { return index_in(interest_nodes, node); }
@@ -83,14 +146,26 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   }
   if (out.load_nodes.empty()) throw InputError(fmt::format("{}: no load nodes to condense onto", rq.name));
 
-  // 1. ccx stores the stiffness (bore clamped in gearval, not in ccx).
-  const CcxJob job = body_job(rq, rq.name, rq.dir,
-                              write_body_deck(mesh, body_deck(rq, rq.name + ": stiffness, unconstrained", true)));
+  // 1. ccx stores the stiffness (bore clamped in gearval, not in ccx); with the check, a clamped
+  //    static solve under test loads comes first, in the same run.
+  CcxJob job = body_job(rq, rq.name, rq.dir, "");
+  BodyDeckSpec spec = body_deck(rq, rq.name + (rq.check ? ": static check, then the stiffness, unconstrained"
+                                                        : ": stiffness, unconstrained"), true);
+  std::map<int, std::array<double, 2>> loads;
+  if (rq.check) {
+    for (std::size_t j = 0; j < out.load_nodes.size(); j += 16)
+      loads[out.load_nodes[j]] = {100 * std::cos(0.7 * static_cast<double>(j)), 100 * std::sin(0.7 * static_cast<double>(j))};
+    add_static_step(mesh, rq, loads, spec, job);
+  } else {
+    job.deck = write_body_deck(mesh, spec);
+  }
   const CcxRun run = run_ccx(job);
   out.ccx_s = run.wall_s;
   out.max_rss_kb = run.max_rss_kb;
   const auto sti = job.dir / "job.sti", dof = job.dir / "job.dof";
   std::error_code ec;
+  // The mass matrix comes with MATRIXSTORAGE and is never used.
+  std::filesystem::remove(job.dir / "job.mas", ec);
   if (!std::filesystem::exists(sti, ec) || !std::filesystem::exists(dof, ec))
     throw ToolError(fmt::format("ccx job '{}' wrote no stiffness matrix (job.sti / job.dof) (log: {})", job.name,
                                 (job.dir / "stdout.txt").string()));
@@ -145,32 +220,37 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   Kcf.setFromTriplets(cf.begin(), cf.end());
   out.read_s = since(t_read);
 
-  // 3. Factorise once, with the kept dofs (every x, y dof of the nodes of interest, and every free
-  //    dof coupled to a clamped one) eliminated last (CHOLMOD's constrained AMD, supernodal
-  //    Cholesky): the trailing block L_kk of P K P' = L L' is the Cholesky factor of the Schur
-  //    complement on the kept dofs, S = L_kk L_kk', and (K^-1)_kk = S^-1. The condensation is
-  //    then dense work on S alone; no solve ever runs over the whole body.
+  // 3. Factorise once, with the kept dofs eliminated last (CHOLMOD's constrained AMD, supernodal
+  //    Cholesky): first every x, y dof of the nodes of interest off the load nodes and every free
+  //    dof coupled to a clamped one, then the load dofs. The trailing block L_kk of
+  //    P K P' = L L' is the Cholesky factor of the Schur complement on the kept dofs,
+  //    S = L_kk L_kk', and (K^-1)_kk = S^-1: the condensation is dense work on S alone; no solve
+  //    ever runs over the whole body.
   const auto t_factor = Clock::now();
   single_threaded_blas();
-  std::vector<int> kept_of(static_cast<std::size_t>(n), -1);
-  std::vector<int> kept;
-  auto keep = [&](int row) {
-    if (row >= 0 && kept_of[row] < 0) kept_of[row] = 0, kept.push_back(row);
-  };
+  std::vector<int> kept_of(static_cast<std::size_t>(n), -1);  // free row -> constraint set (1 | 2)
   auto row_of = [&](int node, int d) {
     auto it = free_row.find({node, d});
     return it == free_row.end() ? -1 : it->second;
   };
-  for (int v : out.interest_nodes) keep(row_of(v, 1)), keep(row_of(v, 2));
+  for (int v : out.load_nodes)
+    for (int d = 1; d <= 2; ++d)
+      if (const int row = row_of(v, d); row >= 0) kept_of[row] = 2;
+  for (int v : out.interest_nodes)
+    for (int d = 1; d <= 2; ++d)
+      if (const int row = row_of(v, d); row >= 0 && kept_of[row] < 0) kept_of[row] = 1;
   for (int k = 0; k < Kcf.outerSize(); ++k)
-    if (Kcf.col(k).nonZeros() > 0) keep(k);
-  const int m = static_cast<int>(kept.size());
+    if (Kcf.col(k).nonZeros() > 0 && kept_of[k] < 0) kept_of[k] = 1;
+  const int m = static_cast<int>(std::count_if(kept_of.begin(), kept_of.end(), [](int c) { return c > 0; }));
+  const int nl = static_cast<int>(std::count(kept_of.begin(), kept_of.end(), 2));  // free load dofs
+  const int n1 = m - nl;
   Eigen::MatrixXd Lkk = Eigen::MatrixXd::Zero(m, m);
   std::vector<int> kept_at(static_cast<std::size_t>(m));  // trailing position -> free row
   {
     cholmod_common cm;
     cholmod_start(&cm);
     cm.supernodal = CHOLMOD_SUPERNODAL;
+    cm.final_super = 1;
     cm.nmethods = 1;
     cm.method[0].ordering = CHOLMOD_GIVEN;
     cm.postorder = 0;  // a postorder could move kept dofs off the end
@@ -178,11 +258,9 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
     const Eigen::SparseMatrix<double>& Kc = Kff;
     cholmod_sparse A = Eigen::viewAsCholmod(Kc.selfadjointView<Eigen::Upper>());
     std::vector<int> member(static_cast<std::size_t>(n)), perm(static_cast<std::size_t>(n));
-    for (int i = 0; i < n; ++i) member[i] = kept_of[i] < 0 ? 0 : 1;
+    for (int i = 0; i < n; ++i) member[i] = std::max(0, kept_of[i]);
     cholmod_factor* L = nullptr;
-    cholmod_sparse* Ls = nullptr;
     auto fail = [&](const std::string& what) {
-      if (Ls) cholmod_free_sparse(&Ls, &cm);
       if (L) cholmod_free_factor(&L, &cm);
       cholmod_finish(&cm);
       return ToolError(fmt::format("{}: {} (CHOLMOD status {}; ccx log: {})", rq.name, what, cm.status,
@@ -193,47 +271,91 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
     if (!L) throw fail("symbolic factorisation failed");
     if (!cholmod_factorize(&A, L, &cm) || cm.status != CHOLMOD_OK || static_cast<int>(L->minor) != n)
       throw fail(fmt::format("the stiffness from ccx job '{}' is not positive definite", job.name));
+    if (!L->is_super) throw fail("the factor is not supernodal");
     const int* P = static_cast<const int*>(L->Perm);
     for (int r = 0; r < m; ++r) {
       kept_at[r] = P[n - m + r];
-      if (kept_of[kept_at[r]] < 0) throw fail("the ordering did not put the kept dofs last");
+      if (kept_of[kept_at[r]] != (r < n1 ? 1 : 2)) throw fail("the ordering did not put the kept dofs last");
     }
-    Ls = cholmod_factor_to_sparse(L, &cm);
-    if (!Ls) throw fail("could not read the factor");
-    const int* Lp = static_cast<const int*>(Ls->p);
-    const int* Li = static_cast<const int*>(Ls->i);
-    const double* Lx = static_cast<const double*>(Ls->x);
-    for (int j = n - m; j < n; ++j)
-      for (int q = Lp[j]; q < Lp[j + 1]; ++q)
-        if (Li[q] >= n - m) Lkk(Li[q] - (n - m), j - (n - m)) = Lx[q];
-    cholmod_free_sparse(&Ls, &cm);
+    // The trailing columns straight from the supernodes: supernode s holds columns
+    // super[s] .. super[s+1]-1 over the rows s[pi[s]] .., column-major at px[s].
+    const int* sup = static_cast<const int*>(L->super);
+    const int* spi = static_cast<const int*>(L->pi);
+    const int* spx = static_cast<const int*>(L->px);
+    const int* srow = static_cast<const int*>(L->s);
+    const double* Lx = static_cast<const double*>(L->x);
+    for (std::size_t sn = 0; sn < L->nsuper; ++sn) {
+      if (sup[sn + 1] <= n - m) continue;
+      const int rows = spi[sn + 1] - spi[sn];
+      for (int j = std::max(sup[sn], n - m); j < sup[sn + 1]; ++j)
+        for (int q = 0; q < rows; ++q)
+          if (const int r = srow[spi[sn] + q]; r >= n - m)
+            Lkk(r - (n - m), j - (n - m)) = Lx[spx[sn] + static_cast<std::ptrdiff_t>(j - sup[sn]) * rows + q];
+    }
     cholmod_free_factor(&L, &cm);
     cholmod_finish(&cm);
   }
   for (int r = 0; r < m; ++r) kept_of[kept_at[r]] = r;
   out.factor_s = since(t_factor);
 
-  // 4. (K^-1)_k,load = L_kk^-T L_kk^-1 E, E the unit columns of the free load dofs; the
-  //    compliance keeps the interest rows, the support forces are K_cf over the kept columns.
+  // 4. (K^-1)_k,load = S^-1 E, E the unit columns of the load dofs, which come last: with
+  //    L_kk = [L11 0; L21 L22], X2 = (L22 L22')^-1 (LAPACK dpotri) and X1 = -L11'^-1 L21' X2.
+  //    The compliance keeps the interest rows, the support forces are K_cf over the kept columns.
   const auto t_condense = Clock::now();
-  const Eigen::Index nl = 2 * static_cast<Eigen::Index>(out.load_nodes.size());
+  Eigen::MatrixXd X(m, nl);
+  {
+    Eigen::MatrixXd X2 = Lkk.bottomRightCorner(nl, nl);
+    if (nl > 0) {
+      int info = 0;
+      const int nl_ = nl;
+      dpotri_("L", &nl_, X2.data(), &nl_, &info);
+      if (info != 0) throw ToolError(fmt::format("{}: LAPACK dpotri failed ({})", rq.name, info));
+      X2.triangularView<Eigen::StrictlyUpper>() = X2.transpose();
+    }
+    if (n1 > 0 && nl > 0) {
+      const Eigen::MatrixXd L21 = Lkk.bottomLeftCorner(nl, n1);
+      Eigen::MatrixXd X1(n1, nl);
+      const char tr = 'T', no = 'N', left = 'L', lower = 'L', nonunit = 'N';
+      const double one = 1, zero = 0, minus_one = -1;
+      const int n1_ = n1, nl_ = nl, m_ = m;
+      dgemm_(&tr, &no, &n1_, &nl_, &nl_, &one, L21.data(), &nl_, X2.data(), &nl_, &zero, X1.data(), &n1_);
+      dtrsm_(&left, &lower, &tr, &nonunit, &n1_, &nl_, &minus_one, Lkk.data(), &m_, X1.data(), &n1_);
+      X.topRows(n1) = X1;
+    }
+    X.bottomRows(nl) = X2;
+  }
+  const Eigen::Index nld = 2 * static_cast<Eigen::Index>(out.load_nodes.size());
   const Eigen::Index ni = 2 * static_cast<Eigen::Index>(out.interest_nodes.size());
-  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(m, nl);
+  std::vector<Eigen::Index> column(static_cast<std::size_t>(nld), -1);  // load dof -> column of X
   for (std::size_t j = 0; j < out.load_nodes.size(); ++j)
     for (int d = 0; d < 2; ++d)
-      if (const int row = row_of(out.load_nodes[j], d + 1); row >= 0) E(kept_of[row], 2 * j + d) = 1;
-  Lkk.triangularView<Eigen::Lower>().solveInPlace(E);
-  Lkk.transpose().triangularView<Eigen::Upper>().solveInPlace(E);  // E = (K^-1)_k,load
-  out.compliance = Eigen::MatrixXd::Zero(ni, nl);
+      if (const int row = row_of(out.load_nodes[j], d + 1); row >= 0) column[2 * j + d] = kept_of[row] - n1;
+  out.compliance = Eigen::MatrixXd::Zero(ni, nld);
   for (std::size_t i = 0; i < out.interest_nodes.size(); ++i)
     for (int d = 0; d < 2; ++d)
       if (const int row = row_of(out.interest_nodes[i], d + 1); row >= 0)
-        out.compliance.row(2 * i + d) = E.row(kept_of[row]);
-  out.support = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(out.support_dofs.size()), nl);
+        for (Eigen::Index c = 0; c < nld; ++c)
+          if (column[c] >= 0) out.compliance(2 * i + d, c) = X(kept_of[row], column[c]);
+  out.support = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(out.support_dofs.size()), nld);
   for (int k = 0; k < Kcf.outerSize(); ++k)
     for (Eigen::SparseMatrix<double>::InnerIterator it(Kcf, k); it; ++it)
-      out.support.row(it.row()) += it.value() * E.row(kept_of[k]);
+      for (Eigen::Index c = 0; c < nld; ++c)
+        if (column[c] >= 0) out.support(it.row(), c) += it.value() * X(kept_of[k], column[c]);
   out.condense_s = since(t_condense);
+
+  // 5. The check: ccx's static solve against the block.
+  if (rq.check) {
+    const auto t_check = Clock::now();
+    const CcxAgreement a = agreement(run.dat, out, loads, job);
+    out.check_displacement = a.displacement_max > 0 ? a.displacement_diff / a.displacement_max : 1.0;
+    out.check_reaction = a.support_max > 0 ? a.support_diff / a.support_max : 1.0;
+    out.check_s = since(t_check);
+    // ccx prints 7 significant digits; a broken dof map or clamp is off by O(1).
+    if (!(out.check_displacement < 1e-5 && out.check_reaction < 1e-4))
+      throw ToolError(fmt::format("{}: ccx's static solve differs from the condensed block by {:.2e} of the largest "
+                                  "displacement and {:.2e} of the largest support force (matrix path broken; log: {})",
+                                  rq.name, out.check_displacement, out.check_reaction, (job.dir / "stdout.txt").string()));
+  }
   return out;
 }
 
@@ -241,65 +363,13 @@ CcxAgreement ccx_agreement(const meshing::Mesh& mesh, const BodyCondensation& rq
                            const std::map<int, std::array<double, 2>>& loads, const std::string& name,
                            const std::filesystem::path& dir) {
   BodyDeckSpec spec = body_deck(rq, name + ": static solve against the condensed block", false);
-  Eigen::VectorXd load = Eigen::VectorXd::Zero(b.compliance.cols());
-  for (const auto& [node, f] : loads) {
-    if (f[0] == 0 && f[1] == 0) continue;
-    const int l = b.load_index(node);
-    if (l < 0) throw InputError(fmt::format("{}: node {} carries no condensed load", name, node));
-    spec.loads.push_back({node, f[0], f[1]});
-    spec.displacement_nodes.push_back(node);
-    load[2 * l] += f[0], load[2 * l + 1] += f[1];
-  }
-  CcxJob job = body_job(rq, name, dir, write_body_deck(mesh, spec));
-  std::set<int> clamped;
-  for (const auto& d : b.support_dofs) clamped.insert(d[0]);
-  job.expected = {{"displacements", "WATCH", 1.0, static_cast<int>(spec.displacement_nodes.size()), 3, true},
-                  {"forces", "FIXED", 1.0, static_cast<int>(clamped.size()), 3, true}};
+  CcxJob job = body_job(rq, name, dir, "");
+  add_static_step(mesh, rq, loads, spec, job);
   const CcxRun run = run_ccx(job);
-  CcxAgreement a;
+  CcxAgreement a = agreement(run.dat, b, loads, job);
   a.wall_s = run.wall_s;
   a.max_rss_kb = run.max_rss_kb;
-  const Eigen::VectorXd u = b.compliance * load, internal = b.support * load;
-  const DatBlock& U = *run.dat.find("displacements", "WATCH", 1.0);
-  for (std::size_t i = 0; i < U.ids.size(); ++i) {
-    const int k = b.interest_index(U.ids[i]);
-    if (k < 0) continue;
-    a.displacement_diff = std::max(a.displacement_diff, std::hypot(U.values[i][0] - u[2 * k], U.values[i][1] - u[2 * k + 1]));
-    a.displacement_max = std::max(a.displacement_max, std::hypot(u[2 * k], u[2 * k + 1]));
-  }
-  // ccx's RF is the internal force K u, also at a clamped dof that carries a load (a mortar row's
-  // slave node on the Hertz model's symmetry line): compared with K_cf u, clamped dofs only.
-  std::map<std::array<int, 2>, double> rf;
-  const DatBlock& RF = *run.dat.find("forces", "FIXED", 1.0);
-  for (std::size_t i = 0; i < RF.ids.size(); ++i)
-    for (int d = 0; d < 2; ++d) rf[{RF.ids[i], d + 1}] = RF.values[i][d];
-  for (std::size_t k = 0; k < b.support_dofs.size(); ++k) {
-    const auto it = rf.find(b.support_dofs[k]);
-    if (it == rf.end())
-      throw ToolError(fmt::format("ccx job '{}' printed no reaction at node {} (log: {})", job.name,
-                                  b.support_dofs[k][0], (job.dir / "stdout.txt").string()));
-    const double mine = internal[static_cast<Eigen::Index>(k)];
-    a.support_diff = std::max(a.support_diff, std::abs(it->second - mine));
-    a.support_max = std::max(a.support_max, std::abs(mine));
-  }
   return a;
-}
-
-void check_condensed_body(const meshing::Mesh& mesh, const BodyCondensation& rq, CondensedBody& b,
-                          const std::filesystem::path& dir) {
-  std::map<int, std::array<double, 2>> loads;
-  for (std::size_t j = 0; j < b.load_nodes.size(); j += 16)
-    loads[b.load_nodes[j]] = {100 * std::cos(0.7 * static_cast<double>(j)), 100 * std::sin(0.7 * static_cast<double>(j))};
-  const CcxAgreement a = ccx_agreement(mesh, rq, b, loads, rq.name + " (check)", dir);
-  b.max_rss_kb = std::max(b.max_rss_kb, a.max_rss_kb);
-  b.check_displacement = a.displacement_max > 0 ? a.displacement_diff / a.displacement_max : 1.0;
-  b.check_reaction = a.support_max > 0 ? a.support_diff / a.support_max : 1.0;
-  b.check_s = a.wall_s;
-  // ccx prints 7 significant digits; a broken dof map or clamp is off by O(1).
-  if (!(b.check_displacement < 1e-5 && b.check_reaction < 1e-4))
-    throw ToolError(fmt::format("{}: ccx's static solve differs from the condensed block by {:.2e} of the largest "
-                                "displacement and {:.2e} of the largest support force (matrix path broken; log: {})",
-                                rq.name, b.check_displacement, b.check_reaction, (dir / "stdout.txt").string()));
 }
 
 void append_condensed_body(std::string& out, const CondensedBody& b) {

@@ -31,8 +31,8 @@ struct CondensedBody {
   // Cost (metadata, never in data files): ccx, reading its matrix, factorisation, condensation.
   double ccx_s = 0, read_s = 0, factor_s = 0, condense_s = 0;
   long max_rss_kb = 0;
-  // check_condensed_body: ccx's static solve against the block, max |du| / max |u| and the same for
-  // the support forces (NaN before the check).
+  // BodyCondensation::check: ccx's static solve against the block, max |du| / max |u| and the same
+  // for the support forces (NaN without the check).
   double check_displacement = std::numeric_limits<double>::quiet_NaN();
   double check_reaction = std::numeric_limits<double>::quiet_NaN();
   double check_s = 0;
@@ -52,10 +52,14 @@ struct BodyCondensation {
   int threads = 1;
   double timeout_s = 3600;
   bool keep_heap = true;
+  // The check of the matrix path (reading, dof map, clamping, factorisation, condensation): ccx
+  // also solves the body statically, in the same run, under loads at every 16th load node, and its
+  // displacements and support forces must agree with the block's to ccx's printed precision.
+  bool check = true;
 };
 
-// Throws ToolError (ccx failed or wrote no matrix; the matrix is not positive definite) or
-// InputError (a node is not on the body).
+// Throws ToolError (ccx failed or wrote no matrix; the matrix is not positive definite; the check
+// failed) or InputError (a node is not on the body).
 CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& request);
 
 // ccx's static solve of the body (job `name` in `dir`) under nodal loads (node ids of `mesh`, the
@@ -70,13 +74,6 @@ struct CcxAgreement {
 CcxAgreement ccx_agreement(const meshing::Mesh& mesh, const BodyCondensation& request, const CondensedBody& body,
                            const std::map<int, std::array<double, 2>>& loads, const std::string& name,
                            const std::filesystem::path& dir);
-
-// The check of the matrix path (reading, dof map, clamping, factorisation, condensation): ccx
-// solves the body statically (in `dir`) under loads at every 16th load node, and its displacements
-// and support forces must agree with the block's. Stores the agreement in `body`; throws ToolError
-// if it is off by more than ccx's printed precision allows.
-void check_condensed_body(const meshing::Mesh& mesh, const BodyCondensation& request, CondensedBody& body,
-                          const std::filesystem::path& dir);
 
 // Binary image (host byte order) appended to / read from a byte string.
 void append_condensed_body(std::string& out, const CondensedBody& b);

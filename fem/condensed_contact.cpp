@@ -430,6 +430,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
           for (int k = 0; k < meshing::node_count(e.type); ++k) on_body.insert(e.nodes[k]);
       for (int w : rq.watch_nodes)
         if (on_body.count(w)) bc.interest_nodes.push_back(w);
+      bc.check = false;  // this path re-solves the position with ccx instead (ccx_recheck)
       own[g] = condense_body(mesh, bc);
       res.ccx_s += own[g].ccx_s;
       res.factor_s += own[g].factor_s;

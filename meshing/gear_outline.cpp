@@ -151,8 +151,8 @@ OutlineCurve arc_curve(CurveRole role, int tooth, bool fine, const Point2& centr
 
 // Splits an arc into pieces of at most max_angle (Gmsh circle arcs must stay below pi).
 void add_arcs(std::vector<OutlineCurve>& out, CurveRole role, int tooth, bool fine,
-              const Point2& centre, double radius, double a0, double a1, double spacing) {
-  const double max_angle = pi / 3;
+              const Point2& centre, double radius, double a0, double a1, double spacing,
+              double max_angle = pi / 3) {
   const int pieces = std::max(1, static_cast<int>(std::ceil(std::abs(a1 - a0) / max_angle)));
   for (int i = 0; i < pieces; ++i)
     out.push_back(arc_curve(role, tooth, fine, centre, radius, a0 + (a1 - a0) * i / pieces,
@@ -395,6 +395,7 @@ GearOutline build_outline(const OutlineSpec& spec) {
 
   // Present teeth in counter-clockwise order (far teeth may be removed).
   std::vector<ToothPlacement> present;
+  std::vector<double> cut_angles;  // of the sector cuts, in chain order
   for (const auto& t : spec.teeth)
     if (spec.far_teeth == FarTeeth::coarse || contains(spec.fine_labels, t.label))
       present.push_back(t);
@@ -543,8 +544,19 @@ GearOutline build_outline(const OutlineSpec& spec) {
       // Fine only between two neighbouring fine teeth (not the long arc over removed teeth).
       const bool adjacent = a_next - ang < 2 * pi / g.teeth * 1.5;
       const bool arc_fine = fine && adjacent && contains(spec.fine_labels, next.label);
-      add_arcs(out.curves, CurveRole::root, label, arc_fine, C, g.root_radius, a0, a1,
-               arc_fine ? spec.spacing_fine : spec.spacing_coarse);
+      const double spacing = arc_fine ? spec.spacing_fine : spec.spacing_coarse;
+      if (spec.sectors) {
+        const double mid = 0.5 * (a0 + a1);
+        add_arcs(out.curves, CurveRole::root, label, arc_fine, C, g.root_radius, a0, mid, spacing);
+        out.sector_cuts.push_back({out.curves.size(), 0});
+        cut_angles.push_back(mid);
+        add_arcs(out.curves, CurveRole::root, label, arc_fine, C, g.root_radius, mid, a1, spacing);
+      } else {
+        add_arcs(out.curves, CurveRole::root, label, arc_fine, C, g.root_radius, a0, a1, spacing);
+      }
+    } else if (spec.sectors) {  // the fillets meet on the root circle: cut at their junction
+      out.sector_cuts.push_back({out.curves.size(), 0});
+      cut_angles.push_back(a0);
     }
   }
   // Snap shared end points so consecutive curves meet exactly (the closed forms agree to
@@ -554,10 +566,27 @@ GearOutline build_outline(const OutlineSpec& spec) {
     auto& b = out.curves[(i + 1) % out.curves.size()];
     b.points.front() = a.points.back();
   }
-  // Bore: four quarter arcs.
-  for (int q = 0; q < 4; ++q)
-    out.bore.push_back(arc_curve(CurveRole::bore, 0, false, C, spec.bore_radius, q * pi / 2,
-                                 (q + 1) * pi / 2, spec.spacing_coarse));
+  // Bore: four quarter arcs, or arcs between the sector cuts' angles (at most a quarter turn).
+  for (auto& cut : out.sector_cuts) cut.outline %= out.curves.size();
+  if (out.sector_cuts.size() >= 2) {
+    for (std::size_t i = 1; i < cut_angles.size(); ++i)
+      while (cut_angles[i] <= cut_angles[i - 1]) cut_angles[i] += 2 * pi;
+    if (cut_angles.back() - cut_angles.front() >= 2 * pi - 1e-9)
+      throw InputError(fmt::format("{}: sector cuts do not turn once round the gear", spec.name));
+    cut_angles.push_back(cut_angles.front() + 2 * pi);
+    for (std::size_t i = 0; i + 1 < cut_angles.size(); ++i) {
+      out.sector_cuts[i].bore = out.bore.size();
+      add_arcs(out.bore, CurveRole::bore, 0, false, C, spec.bore_radius, cut_angles[i], cut_angles[i + 1],
+               spec.spacing_coarse, pi / 2);
+    }
+  } else {
+    out.sector_cuts.clear();
+    for (int q = 0; q < 4; ++q)
+      out.bore.push_back(arc_curve(CurveRole::bore, 0, false, C, spec.bore_radius, q * pi / 2,
+                                   (q + 1) * pi / 2, spec.spacing_coarse));
+  }
+  for (std::size_t i = 0; i + 1 < out.bore.size(); ++i)  // one point per junction, as on the outline
+    out.bore[i + 1].points.front() = out.bore[i].points.back();
   out.bore.back().points.back() = out.bore.front().points.front();
   return out;
 }

@@ -42,6 +42,12 @@ struct GearOutline {
   // Drive-side tip corners of the teeth with a contact surface (both ends of the round if the
   // tip is rounded): where load-extended contact bears beside the zone switches.
   std::vector<Point2> corner_points;
+  // Interior cut lines from the start point of curves[outline] to the start point of bore[bore]
+  // (OutlineSpec::sectors), in chain order; empty: the body is one surface.
+  struct SectorCut {
+    std::size_t outline = 0, bore = 0;
+  };
+  std::vector<SectorCut> sector_cuts;
 };
 
 // Wear depth along the normal of one flank, tapered smoothly (C1) to zero outside the tabulated
@@ -101,6 +107,10 @@ struct OutlineSpec {
   // corner size too (an undercut whose involute starts above the lowest point of contact: the
   // other gear's tip corner bears on the root curve there); 0 = none.
   double corner_root_radius = 0;
+  // Cut the body into one sector per tooth, by radial lines from the middle of each root arc to
+  // the bore: Gmsh's Blossom recombination grows faster than linearly with a surface's triangle
+  // count, so meshing a whole gear as one surface costs several times its sectors' sum.
+  bool sectors = false;
 };
 
 // A circular round of radius rho tangent to the upper (drive) flank X(xi) and to the tip circle,

@@ -822,6 +822,7 @@ GearBodies build_gear_bodies(const analytic::GearPairParameters& params, const B
   for (int b = 0; b < 2; ++b) {
     OutlineSpec s = layout.outline_spec(b, 0.0, 0.0, true);
     s.refine_surface_flanks = true;
+    s.sectors = true;
     // An involute starting above the lowest point of contact (the undercut lip) carries load
     // through its end at some rotation: its ends are refined as where that happens in place.
     const double lowest = b == 0 ? pair.lowest_contact_roll_pinion() : pair.lowest_contact_roll_wheel();
@@ -865,18 +866,20 @@ GearBodies build_gear_bodies(const analytic::GearPairParameters& params, const B
     check_outline(outline[b], context);
   }
   // The gears are independent models: each meshed in a child of its own, both at once.
+  SizeField sizes = layout.size_field();
+  sizes.integration_precision = 1e-6;
   MesherResult mr[2];
   std::exception_ptr failed;
   std::thread wheel([&] {
     try {
-      mr[1] = mesh_outlines({&outline[1]}, layout.size_field(), st.element, context + ", wheel",
+      mr[1] = mesh_outlines({&outline[1]}, sizes, st.element, context + ", wheel",
                             request.timeout_seconds, 0, false);
     } catch (...) {
       failed = std::current_exception();
     }
   });
   try {
-    mr[0] = mesh_outlines({&outline[0]}, layout.size_field(), st.element, context + ", pinion",
+    mr[0] = mesh_outlines({&outline[0]}, sizes, st.element, context + ", pinion",
                           request.timeout_seconds, 0, false);
   } catch (...) {
     wheel.join();
@@ -885,8 +888,10 @@ GearBodies build_gear_bodies(const analytic::GearPairParameters& params, const B
   wheel.join();
   if (failed) std::rethrow_exception(failed);
   g.mesh_seconds = std::max(mr[0].seconds, mr[1].seconds);
-  for (int b = 0; b < 2; ++b)
+  for (int b = 0; b < 2; ++b) {
     for (const auto& w : mr[b].warnings) g.warnings.push_back(w);
+    g.mesh_log[b] = std::move(mr[b].log);
+  }
   for (int b = 0; b < 2; ++b) {
     const GearMesh gm = assemble(mr[b].gears[0], outline[b], b, context);
     Mesh& m = g.body[b];

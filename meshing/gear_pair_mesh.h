@@ -137,6 +137,7 @@ struct GearBodies {
   std::array<MeshQuality, 2> quality;
   double mesh_seconds = 0;          // metadata
   std::vector<std::string> warnings;
+  std::array<std::string, 2> mesh_log;  // each gear's Gmsh output; not stored with the bodies
 };
 GearBodies build_gear_bodies(const analytic::GearPairParameters& gear, const BodyMeshRequest& request,
                              const std::string& case_name);

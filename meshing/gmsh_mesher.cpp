@@ -26,11 +26,13 @@ void set(const char* name, double v) { gmsh::option::setNumber(name, v); }
 
 int add_point(const Point2& p) { return gmsh::model::geo::addPoint(p[0], p[1], 0.0); }
 
-// Builds one gear as a plane surface with a hole; returns the curve tags (outline, then bore).
+// Builds one gear as a plane surface with a hole, or as sectors between its cut lines; returns
+// the curve tags (outline, then bore).
 std::vector<int> build_geometry(const GearOutline& o, std::vector<int>& refine_point_tags) {
   const int centre = add_point(o.centre);
   std::vector<int> tags;
-  auto build_chain = [&](const std::vector<OutlineCurve>& curves) {
+  // Curve tags of a closed chain, and the tag of each curve's start point.
+  auto build_chain = [&](const std::vector<OutlineCurve>& curves, std::vector<int>& starts) {
     std::vector<int> chain;
     const int first = add_point(curves.front().points.front());
     int start = first;
@@ -50,15 +52,39 @@ std::vector<int> build_geometry(const GearOutline& o, std::vector<int>& refine_p
         tag = gmsh::model::geo::addSpline(pts);
       }
       chain.push_back(tag);
+      starts.push_back(start);
       start = end;
     }
     return chain;
   };
-  const std::vector<int> outer = build_chain(o.curves);
-  const std::vector<int> bore = build_chain(o.bore);
-  const int outer_loop = gmsh::model::geo::addCurveLoop(outer);
-  const int bore_loop = gmsh::model::geo::addCurveLoop(bore);
-  gmsh::model::geo::addPlaneSurface({outer_loop, bore_loop});
+  std::vector<int> outer_start, bore_start;
+  const std::vector<int> outer = build_chain(o.curves, outer_start);
+  const std::vector<int> bore = build_chain(o.bore, bore_start);
+  if (o.sector_cuts.empty()) {
+    const int outer_loop = gmsh::model::geo::addCurveLoop(outer);
+    const int bore_loop = gmsh::model::geo::addCurveLoop(bore);
+    gmsh::model::geo::addPlaneSurface({outer_loop, bore_loop});
+  } else {
+    // Sector i: the outline from cut i to cut i + 1, in along cut i + 1, the bore back to cut i
+    // (reversed), out along cut i.
+    const std::size_t n = o.sector_cuts.size();
+    std::vector<int> cut(n);
+    for (std::size_t i = 0; i < n; ++i)
+      cut[i] = gmsh::model::geo::addLine(outer_start.at(o.sector_cuts[i].outline), bore_start.at(o.sector_cuts[i].bore));
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto& a = o.sector_cuts[i];
+      const auto& b = o.sector_cuts[(i + 1) % n];
+      std::vector<int> loop;
+      for (std::size_t k = a.outline; k != b.outline; k = (k + 1) % outer.size()) loop.push_back(outer[k]);
+      loop.push_back(cut[(i + 1) % n]);
+      for (std::size_t k = b.bore; k != a.bore;) {
+        k = (k + bore.size() - 1) % bore.size();
+        loop.push_back(-bore[k]);
+      }
+      loop.push_back(-cut[i]);
+      gmsh::model::geo::addPlaneSurface({gmsh::model::geo::addCurveLoop(loop)});
+    }
+  }
   tags = outer;
   tags.insert(tags.end(), bore.begin(), bore.end());
   return tags;
@@ -209,6 +235,7 @@ void write_gear(FILE* out, const GearOutline& o, const SizeField& s, const std::
     set("Mesh.MeshSizeFromPoints", 0);
     set("Mesh.MeshSizeFromCurvature", 0);
     set("Mesh.MeshSizeMax", sizes.h_far);
+    set("Mesh.LcIntegrationPrecision", sizes.integration_precision);
     const bool quads = type == ElementType::quad4 || type == ElementType::quad8;
     const bool quadratic = type == ElementType::tri6 || type == ElementType::quad8;
     // Algorithm 8 (Frontal-Delaunay for quads) segfaults in Gmsh 4.8.4. For quads, Delaunay (5)
@@ -392,6 +419,7 @@ MesherResult mesh_outlines(const std::vector<const GearOutline*>& outlines, cons
   result = [&] {
     MesherResult r = parse(out, outlines.size(), context);
     r.seconds = result.seconds;
+    r.log = errlog;
     return r;
   }();
   std::istringstream in(errlog);

@@ -24,6 +24,10 @@ struct SizeField {
   // On every tip edge round of this gear (OutlineCurve::edge_round), growing linearly to h_fine
   // at corner_dist. A round of 0.05 mm beside h_fine elements would leave slivers. 0 = off.
   double h_round = 0;
+  // Relative precision of the integral of 1 / h along a curve that places its nodes (Gmsh's
+  // Mesh.LcIntegrationPrecision; Gmsh's default 1e-9 costs seconds per gear on the splined flanks
+  // of a fine mesh, 1e-6 a tenth of that for a node count within 0.2 %).
+  double integration_precision = 1e-9;
 };
 
 // Mesh of one gear as Gmsh returned it (Gmsh node tags, not yet compacted or oriented).
@@ -44,6 +48,7 @@ struct RawMesh {
 struct MesherResult {
   std::vector<RawMesh> gears;         // one per outline, same order
   std::vector<std::string> warnings;  // Gmsh warnings
+  std::string log;                    // Gmsh's whole terminal output (timings, warnings)
   double seconds = 0;                 // wall time of the child
 };
 
