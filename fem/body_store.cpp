@@ -205,7 +205,7 @@ std::string body_key(const Case& c, const BodyRequest& rq) {
                       number(g.addendum_coefficient), number(g.tip_clearance_coefficient), number(g.face_width));
   text += fmt::format("bores {} {}\nE {}\nnu {}\nplane {}\n", number(g.bore_radius_pinion),
                       number(g.bore_radius_wheel), number(g.youngs_modulus), number(g.poisson_ratio),
-                      c.fem.plane == Plane::stress ? "stress" : "strain");
+                      plane_name(c.fem.plane));
   text += fmt::format("level {}\nelement {}\nteeth_modelled {}\nfar_teeth {}\nfillet_radius {}\ngeometry {}\n",
                       rq.level, static_cast<int>(m.element), m.teeth_modelled, static_cast<int>(m.far_teeth),
                       number(m.fillet_radius_coefficient), static_cast<int>(m.geometry));

@@ -11,7 +11,13 @@ namespace gearval::fem {
 
 using meshing::ElementType;
 
-const char* plane_name(Plane p) { return p == Plane::stress ? "stress" : "strain"; }
+const char* plane_name(Plane p) {
+  return p == Plane::stress ? "stress" : p == Plane::strain ? "strain" : "slab";
+}
+PlaneMaterial plane_material(Plane p, double E, double nu) {
+  if (p != Plane::stress) return {E, nu};
+  return {E * (1 + 2 * nu) / ((1 + nu) * (1 + nu)), nu / (1 + nu)};
+}
 const char* contact_name(ContactFormulation f) {
   return f == ContactFormulation::node_to_surface ? "node_to_surface" : "surface_to_surface";
 }
@@ -30,7 +36,7 @@ EdgeNodes edge_nodes(ElementType t, int face) {
 }
 
 std::string element_name(ElementType t, Plane p) {
-  return fmt::format("CP{}{}", p == Plane::stress ? 'S' : 'E', meshing::node_count(t));
+  return fmt::format("CP{}{}", p == Plane::slab ? 'S' : 'E', meshing::node_count(t));
 }
 
 double signed_area(const meshing::Mesh& mesh, const meshing::Element& e) {
@@ -75,10 +81,14 @@ void write_elements(std::string& o, const meshing::Mesh& mesh, Plane plane, int 
 }
 
 // ccx's matrix storage (*FREQUENCY) requires a density; it does not enter the stiffness.
-void write_material(std::string& o, double E, double nu, double thickness, bool density) {
+void write_material(std::string& o, Plane plane, double E, double nu, double thickness, bool density) {
+  const PlaneMaterial m = plane_material(plane, E, nu);
   o += "*MATERIAL, NAME=STEEL\n";
   if (density) o += "*DENSITY\n7.8e3\n";
-  o += "*ELASTIC\n" + real(E) + ", " + real(nu) + "\n";
+  if (plane == Plane::stress)
+    o += fmt::format("** plane stress as plane strain: E* = E (1 + 2 nu) / (1 + nu)^2, nu* = nu / (1 + nu) "
+                     "of E = {} Pa, nu = {}\n", real(E), real(nu));
+  o += "*ELASTIC\n" + real(m.youngs_modulus) + ", " + real(m.poisson_ratio) + "\n";
   o += "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n" + real(thickness) + "\n";
 }
 
@@ -170,7 +180,7 @@ DeckInfo write_deck(const meshing::Mesh& mesh, const DeckSpec& spec) {
     for (const auto& f : surface(name)) o += fmt::format("{}, S{}\n", f.element, f.face);
   }
 
-  write_material(o, spec.youngs_modulus, spec.poisson_ratio, spec.thickness, false);
+  write_material(o, spec.plane, spec.youngs_modulus, spec.poisson_ratio, spec.thickness, false);
   o += fmt::format("*RIGID BODY, NSET={}, REF NODE={}, ROT NODE={}\n", spec.hub.node_set, info.ref_node,
                    info.rot_node);
 
@@ -252,50 +262,106 @@ std::string write_body_deck(const meshing::Mesh& mesh, const BodyDeckSpec& spec)
       throw InputError(fmt::format("write_body_deck: node set '{}' has no node on body {}", cl.set, spec.body));
   }
   if (fixed.empty()) throw InputError(fmt::format("write_body_deck: body {} is not clamped anywhere", spec.body));
+  const int layer = spec.layered ? static_cast<int>(mesh.nodes.size()) : 0;  // id offset of the z = +b/2 layer
+  if (spec.layered)
+    for (std::size_t i = 0; i < mesh.elements.size(); ++i)
+      if (mesh.elements[i].body == spec.body && (mesh.elements[i].type == ElementType::tri6 || mesh.elements[i].type == ElementType::quad8))
+        throw InputError("write_body_deck: a layered deck needs linear elements (tri3, quad4)");
+  if (spec.layered && spec.plane == Plane::slab)
+    throw InputError("write_body_deck: a layered deck is plane stress or strain, not the slab");
+  // Each id, and in a layered deck its twin on the back face.
+  auto both = [&](const std::vector<int>& ids) {
+    std::vector<int> out = ids;
+    if (layer)
+      for (int id : ids) out.push_back(id + layer);
+    return out;
+  };
   std::string o;
-  o.reserve(64 * (mesh.nodes.size() + elements));
+  o.reserve((layer ? 128 : 64) * (mesh.nodes.size() + elements));
   o += "** gearval CalculiX deck: " + spec.title + "\n";
-  o += "** Units: SI (m, N, Pa, N m, rad). 2-D model in z = 0, plane " + std::string(plane_name(spec.plane)) +
-       fmt::format(", thickness {} m; body {} alone, linear.\n", real(spec.thickness), spec.body);
+  if (layer)
+    o += "** Units: SI (m, N, Pa, N m, rad). One layer of 3-D elements between z = -b/2 (node ids as the 2-D mesh) and\n"
+         "** z = +b/2 (ids + " + std::to_string(layer) + "), z held everywhere: plane " + std::string(plane_name(spec.plane)) +
+         fmt::format(", b = {} m; body {} alone, linear. Loads are halved onto the faces.\n", real(spec.thickness), spec.body);
+  else
+    o += "** Units: SI (m, N, Pa, N m, rad). 2-D model in z = 0, plane " + std::string(plane_name(spec.plane)) +
+         fmt::format(", thickness {} m; body {} alone, linear.\n", real(spec.thickness), spec.body);
   o += "*NODE, NSET=NALL\n";
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i)
-    if (in_body[i + 1]) o += fmt::format("{}, {}, {}, 0\n", i + 1, real(mesh.nodes[i].x), real(mesh.nodes[i].y));
-  write_elements(o, mesh, spec.plane, spec.body);
+    if (in_body[i + 1]) {
+      if (!layer) {
+        o += fmt::format("{}, {}, {}, 0\n", i + 1, real(mesh.nodes[i].x), real(mesh.nodes[i].y));
+      } else {
+        o += fmt::format("{}, {}, {}, {}\n", i + 1, real(mesh.nodes[i].x), real(mesh.nodes[i].y), real(-0.5 * spec.thickness));
+        o += fmt::format("{}, {}, {}, {}\n", i + 1 + layer, real(mesh.nodes[i].x), real(mesh.nodes[i].y),
+                         real(0.5 * spec.thickness));
+      }
+    }
+  if (!layer) {
+    write_elements(o, mesh, spec.plane, spec.body);
+  } else {
+    for (ElementType t : {ElementType::tri3, ElementType::quad4}) {
+      bool header = false;
+      for (std::size_t i = 0; i < mesh.elements.size(); ++i) {
+        const auto& e = mesh.elements[i];
+        if (e.type != t || e.body != spec.body) continue;
+        if (!header) o += fmt::format("*ELEMENT, TYPE={}, ELSET=EALL\n", t == ElementType::tri3 ? "C3D6" : "C3D8"), header = true;
+        o += std::to_string(i + 1);
+        for (int k = 0; k < meshing::node_count(t); ++k) o += ", " + std::to_string(e.nodes[k]);
+        for (int k = 0; k < meshing::node_count(t); ++k) o += ", " + std::to_string(e.nodes[k] + layer);
+        o += "\n";
+      }
+    }
+  }
   for (std::size_t k = 0; k < clamped.size(); ++k) {
     o += fmt::format("*NSET, NSET=CLAMP{}\n", k + 1);
-    write_id_list(o, clamped[k]);
+    write_id_list(o, both(clamped[k]));
   }
   o += "*NSET, NSET=FIXED\n";
-  write_id_list(o, std::vector<int>(fixed.begin(), fixed.end()));
+  write_id_list(o, both(std::vector<int>(fixed.begin(), fixed.end())));
   if (!spec.displacement_nodes.empty()) {
     for (int id : spec.displacement_nodes) check_node(id, "watched");
-    o += "*NSET, NSET=WATCH\n";
+    o += "*NSET, NSET=WATCH\n";  // the front face's: the back's are the same by symmetry
     write_id_list(o, spec.displacement_nodes);
   }
-  write_material(o, spec.youngs_modulus, spec.poisson_ratio, spec.thickness, spec.store_matrix);
+  if (layer) {
+    const PlaneMaterial m = plane_material(spec.plane, spec.youngs_modulus, spec.poisson_ratio);
+    o += "*MATERIAL, NAME=STEEL\n";
+    if (spec.store_matrix) o += "*DENSITY\n7.8e3\n";
+    if (spec.plane == Plane::stress)
+      o += fmt::format("** plane stress as plane strain: E* = E (1 + 2 nu) / (1 + nu)^2, nu* = nu / (1 + nu) "
+                       "of E = {} Pa, nu = {}\n", real(spec.youngs_modulus), real(spec.poisson_ratio));
+    o += "*ELASTIC\n" + real(m.youngs_modulus) + ", " + real(m.poisson_ratio) + "\n";
+    o += "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n";
+  } else {
+    write_material(o, spec.plane, spec.youngs_modulus, spec.poisson_ratio, spec.thickness, spec.store_matrix);
+  }
   // The stored matrix keeps the fixed nodes' rows (the caller clamps them and takes the
   // reactions from them): ccx stores without factorising, so the free body is no problem. With
   // loads as well, a clamped static step comes first (the check of the matrix path, in the same
   // run) and the matrix step drops its clamp.
   const bool static_step = !spec.store_matrix || !spec.loads.empty();
+  const std::string hold_z = layer ? "NALL, 3, 3\n" : "";
   if (static_step) {
-    o += "*BOUNDARY\n";
+    o += "*BOUNDARY\n" + hold_z;
     for (std::size_t k = 0; k < clamped.size(); ++k) {
       const auto& cl = spec.clamps[k];
       if (cl.x || cl.y) o += fmt::format("CLAMP{}, {}, {}\n", k + 1, cl.x ? 1 : 2, cl.y ? 2 : 1);
     }
     o += "*STEP\n*STATIC\n";
     if (!spec.loads.empty()) o += "*CLOAD\n";
+    const double share = layer ? 0.5 : 1.0;
     for (const auto& l : spec.loads) {
       check_node(l.node, "loaded");
-      o += fmt::format("{}, 1, {}\n{}, 2, {}\n", l.node, real(l.fx), l.node, real(l.fy));
+      for (int id : layer ? std::vector<int>{l.node, l.node + layer} : std::vector<int>{l.node})
+        o += fmt::format("{}, 1, {}\n{}, 2, {}\n", id, real(share * l.fx), id, real(share * l.fy));
     }
     if (!spec.displacement_nodes.empty()) o += "*NODE PRINT, NSET=WATCH\nU\n";
     o += "*NODE PRINT, NSET=FIXED, TOTALS=YES\nRF\n";
   }
   if (spec.store_matrix) {
-    if (static_step) o += "*END STEP\n*STEP\n*BOUNDARY, OP=NEW\n";
-    else o += "*STEP\n";
+    if (static_step) o += "*END STEP\n*STEP\n*BOUNDARY, OP=NEW\n" + hold_z;
+    else o += (layer ? "*BOUNDARY\n" + hold_z : std::string()) + "*STEP\n";
     o += "*FREQUENCY, SOLVER=MATRIXSTORAGE\n1\n";
   }
   o += "*END STEP\n";

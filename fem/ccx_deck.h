@@ -13,7 +13,12 @@
 
 namespace gearval::fem {
 
-const char* plane_name(Plane p);                       // "stress" / "strain"
+const char* plane_name(Plane p);                       // "stress" / "strain" / "slab"
+// The material ccx's elements get for a plane state (element_name): E*, nu* for plane stress.
+struct PlaneMaterial {
+  double youngs_modulus = 0, poisson_ratio = 0;
+};
+PlaneMaterial plane_material(Plane p, double E, double nu);
 const char* contact_name(ContactFormulation f);        // "node_to_surface" / "surface_to_surface"
 ContactFormulation contact_for_order(bool quadratic);  // N2S for linear, S2S for quadratic (fem.md §2)
 
@@ -87,6 +92,10 @@ struct BodyDeckSpec {
   // store_matrix: a step storing the unclamped stiffness; `loads`: a clamped static step under
   // them (before the matrix step if both).
   bool store_matrix = true;
+  // Plane stress / strain as one layer of 3-D elements (C3D8, C3D6; linear meshes only) between
+  // z = -b/2 and +b/2 with z held: the same stiffness as the CPE elements (folded, see
+  // fold_layers), without ccx's expansion of 2-D elements, which takes ~40 kB per element.
+  bool layered = false;
   std::vector<NodalLoad> loads;
   std::vector<int> displacement_nodes;  // printed as NSET=WATCH
 };

@@ -63,6 +63,16 @@ BodyDeckSpec body_deck(const BodyCondensation& rq, const std::string& title, boo
   spec.store_matrix = store_matrix;
   return spec;
 }
+
+// Plane stress and strain on a linear mesh go to ccx as one layer of 3-D elements (no 2-D
+// expansion inside ccx); returns the id offset of the back face, 0 for a 2-D deck.
+int layer_offset(const meshing::Mesh& mesh, const BodyCondensation& rq, BodyDeckSpec& spec) {
+  if (rq.plane == Plane::slab) return 0;
+  for (const auto& e : mesh.elements)
+    if (e.body == rq.body && e.type != meshing::ElementType::tri3 && e.type != meshing::ElementType::quad4) return 0;
+  spec.layered = true;
+  return static_cast<int>(mesh.nodes.size());
+}
 CcxJob body_job(const BodyCondensation& rq, const std::string& name, const std::filesystem::path& dir,
                 std::string deck) {
   CcxJob job;
@@ -92,9 +102,10 @@ void add_static_step(const meshing::Mesh& mesh, const BodyCondensation& rq,
                   {"forces", "FIXED", 1.0, 1, 3, true}};
 }
 
-// ccx's static solution (the first step's blocks in `dat`) against the block's under `loads`.
+// ccx's static solution (the first step's blocks in `dat`) against the block's under `loads`; a
+// layered deck's back-face reactions (ids + layer) are added to their twins'.
 CcxAgreement agreement(const DatFile& dat, const CondensedBody& b, const std::map<int, std::array<double, 2>>& loads,
-                       const CcxJob& job) {
+                       const CcxJob& job, int layer) {
   Eigen::VectorXd load = Eigen::VectorXd::Zero(b.compliance.cols());
   for (const auto& [node, f] : loads) {
     if (f[0] == 0 && f[1] == 0) continue;
@@ -116,7 +127,7 @@ CcxAgreement agreement(const DatFile& dat, const CondensedBody& b, const std::ma
   std::map<std::array<int, 2>, double> rf;
   const DatBlock& RF = *dat.find("forces", "FIXED", 1.0);
   for (std::size_t i = 0; i < RF.ids.size(); ++i)
-    for (int d = 0; d < 2; ++d) rf[{RF.ids[i], d + 1}] = RF.values[i][d];
+    for (int d = 0; d < 2; ++d) rf[{layer > 0 && RF.ids[i] > layer ? RF.ids[i] - layer : RF.ids[i], d + 1}] += RF.values[i][d];
   for (std::size_t k = 0; k < b.support_dofs.size(); ++k) {
     const auto it = rf.find(b.support_dofs[k]);
     if (it == rf.end())
@@ -151,6 +162,7 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   CcxJob job = body_job(rq, rq.name, rq.dir, "");
   BodyDeckSpec spec = body_deck(rq, rq.name + (rq.check ? ": static check, then the stiffness, unconstrained"
                                                         : ": stiffness, unconstrained"), true);
+  const int layer = layer_offset(mesh, rq, spec);
   std::map<int, std::array<double, 2>> loads;
   if (rq.check) {
     for (std::size_t j = 0; j < out.load_nodes.size(); j += 16)
@@ -170,7 +182,7 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
     throw ToolError(fmt::format("ccx job '{}' wrote no stiffness matrix (job.sti / job.dof) (log: {})", job.name,
                                 (job.dir / "stdout.txt").string()));
   const auto t_read = Clock::now();
-  const StoredStiffness K = parse_stored_stiffness(read_file(sti), read_file(dof), (job.dir / "job").string());
+  StoredStiffness K = read_stored_stiffness(sti, dof, (job.dir / "job").string(), layer);
   // The matrix files are the largest in a work directory and are read once.
   std::filesystem::remove(sti, ec);
 
@@ -218,6 +230,10 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   Eigen::SparseMatrix<double> Kff(n, n), Kcf(static_cast<Eigen::Index>(out.support_dofs.size()), n);
   Kff.setFromTriplets(ff.begin(), ff.end());
   Kcf.setFromTriplets(cf.begin(), cf.end());
+  // Two bodies condense at once: what is no longer needed goes now.
+  std::vector<Eigen::Triplet<double>>().swap(ff);
+  std::vector<Eigen::Triplet<double>>().swap(cf);
+  std::vector<Eigen::Triplet<double>>().swap(K.upper);
   out.read_s = since(t_read);
 
   // 3. Factorise once, with the kept dofs eliminated last (CHOLMOD's constrained AMD, supernodal
@@ -295,6 +311,7 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
     cholmod_free_factor(&L, &cm);
     cholmod_finish(&cm);
   }
+  Kff = Eigen::SparseMatrix<double>();
   for (int r = 0; r < m; ++r) kept_of[kept_at[r]] = r;
   out.factor_s = since(t_factor);
 
@@ -302,28 +319,26 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   //    L_kk = [L11 0; L21 L22], X2 = (L22 L22')^-1 (LAPACK dpotri) and X1 = -L11'^-1 L21' X2.
   //    The compliance keeps the interest rows, the support forces are K_cf over the kept columns.
   const auto t_condense = Clock::now();
-  Eigen::MatrixXd X(m, nl);
-  {
-    Eigen::MatrixXd X2 = Lkk.bottomRightCorner(nl, nl);
-    if (nl > 0) {
-      int info = 0;
-      const int nl_ = nl;
-      dpotri_("L", &nl_, X2.data(), &nl_, &info);
-      if (info != 0) throw ToolError(fmt::format("{}: LAPACK dpotri failed ({})", rq.name, info));
-      X2.triangularView<Eigen::StrictlyUpper>() = X2.transpose();
-    }
-    if (n1 > 0 && nl > 0) {
-      const Eigen::MatrixXd L21 = Lkk.bottomLeftCorner(nl, n1);
-      Eigen::MatrixXd X1(n1, nl);
+  // In place, to hold one dense m x m block at a time: X2 over L22 (lower), X1 apart.
+  Eigen::MatrixXd X1(n1, nl);
+  if (nl > 0) {
+    int info = 0;
+    const int nl_ = nl, m_ = m;
+    double* L22 = Lkk.data() + static_cast<std::ptrdiff_t>(n1) * m + n1;
+    dpotri_("L", &nl_, L22, &m_, &info);
+    if (info != 0) throw ToolError(fmt::format("{}: LAPACK dpotri failed ({})", rq.name, info));
+    auto X2 = Lkk.bottomRightCorner(nl, nl);
+    X2.triangularView<Eigen::StrictlyUpper>() = X2.transpose();
+    if (n1 > 0) {
       const char tr = 'T', no = 'N', left = 'L', lower = 'L', nonunit = 'N';
       const double one = 1, zero = 0, minus_one = -1;
-      const int n1_ = n1, nl_ = nl, m_ = m;
-      dgemm_(&tr, &no, &n1_, &nl_, &nl_, &one, L21.data(), &nl_, X2.data(), &nl_, &zero, X1.data(), &n1_);
+      const int n1_ = n1;
+      const double* L21 = Lkk.data() + n1;  // rows n1.., columns 0..n1-1
+      dgemm_(&tr, &no, &n1_, &nl_, &nl_, &one, L21, &m_, L22, &m_, &zero, X1.data(), &n1_);
       dtrsm_(&left, &lower, &tr, &nonunit, &n1_, &nl_, &minus_one, Lkk.data(), &m_, X1.data(), &n1_);
-      X.topRows(n1) = X1;
     }
-    X.bottomRows(nl) = X2;
   }
+  auto X = [&](int r, Eigen::Index c) { return r < n1 ? X1(r, c) : Lkk(r, n1 + c); };  // (K^-1)_k,load
   const Eigen::Index nld = 2 * static_cast<Eigen::Index>(out.load_nodes.size());
   const Eigen::Index ni = 2 * static_cast<Eigen::Index>(out.interest_nodes.size());
   std::vector<Eigen::Index> column(static_cast<std::size_t>(nld), -1);  // load dof -> column of X
@@ -346,7 +361,7 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   // 5. The check: ccx's static solve against the block.
   if (rq.check) {
     const auto t_check = Clock::now();
-    const CcxAgreement a = agreement(run.dat, out, loads, job);
+    const CcxAgreement a = agreement(run.dat, out, loads, job, layer);
     out.check_displacement = a.displacement_max > 0 ? a.displacement_diff / a.displacement_max : 1.0;
     out.check_reaction = a.support_max > 0 ? a.support_diff / a.support_max : 1.0;
     out.check_s = since(t_check);
@@ -363,10 +378,11 @@ CcxAgreement ccx_agreement(const meshing::Mesh& mesh, const BodyCondensation& rq
                            const std::map<int, std::array<double, 2>>& loads, const std::string& name,
                            const std::filesystem::path& dir) {
   BodyDeckSpec spec = body_deck(rq, name + ": static solve against the condensed block", false);
+  const int layer = layer_offset(mesh, rq, spec);
   CcxJob job = body_job(rq, name, dir, "");
   add_static_step(mesh, rq, loads, spec, job);
   const CcxRun run = run_ccx(job);
-  CcxAgreement a = agreement(run.dat, b, loads, job);
+  CcxAgreement a = agreement(run.dat, b, loads, job, layer);
   a.wall_s = run.wall_s;
   a.max_rss_kb = run.max_rss_kb;
   return a;

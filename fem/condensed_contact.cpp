@@ -6,7 +6,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 #include <limits>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -102,34 +105,117 @@ void for_each_line(const std::string& text, Fn fn) {
 }
 }  // namespace
 
-StoredStiffness parse_stored_stiffness(const std::string& sti, const std::string& dof, const std::string& where) {
-  StoredStiffness s;
-  for_each_line(dof, [&](std::size_t line, const std::string& l) {
-    int node = 0, d = 0;
-    char tail = 0;
-    if (std::sscanf(l.c_str(), " %d.%d %c", &node, &d, &tail) != 2 || node < 1 || d < 1 || d > 3)
-      throw InputError(fmt::format("{}.dof line {}: expected 'node.dof', got '{}'", where, line, l));
-    s.dofs.push_back({node, d});
-  });
-  const long n = static_cast<long>(s.dofs.size());
-  if (n == 0) throw InputError(fmt::format("{}.dof: no degrees of freedom", where));
-  std::vector<char> diagonal(n, 0);
-  for_each_line(sti, [&](std::size_t line, const std::string& l) {
-    long i = 0, j = 0;
-    double v = 0;
-    char tail = 0;
-    if (std::sscanf(l.c_str(), " %ld %ld %lf %c", &i, &j, &v, &tail) != 3 || i < 1 || j < i || j > n ||
-        !std::isfinite(v))
-      throw InputError(fmt::format("{}.sti line {}: expected 'row col value' with row <= col <= {}, got '{}'",
-                                   where, line, n, l));
-    if (i == j) diagonal[i - 1] = 1;
-    s.upper.emplace_back(static_cast<int>(i - 1), static_cast<int>(j - 1), v);
-  });
-  for (long k = 0; k < n; ++k)
-    if (!diagonal[k])
-      throw InputError(fmt::format("{}.sti: no diagonal entry for row {} (node {} dof {}): truncated?", where, k + 1,
-                                   s.dofs[k][0], s.dofs[k][1]));
-  return s;
+namespace {
+// The .sti lines, in pieces of whole lines (a few million lines: parsed in place, no line copies,
+// no sscanf); the .dof rows folded first.
+class StiffnessParser {
+ public:
+  StiffnessParser(const std::string& dof, const std::string& where, int layer_offset) : where_(where) {
+    std::map<std::array<int, 2>, int> row_of;
+    for_each_line(dof, [&](std::size_t line, const std::string& l) {
+      int node = 0, d = 0;
+      char tail = 0;
+      if (std::sscanf(l.c_str(), " %d.%d %c", &node, &d, &tail) != 2 || node < 1 || d < 1 || d > 3)
+        throw InputError(fmt::format("{}.dof line {}: expected 'node.dof', got '{}'", where, line, l));
+      if (layer_offset > 0 && node > layer_offset) node -= layer_offset;
+      const auto [it, fresh] = row_of.try_emplace({node, d}, static_cast<int>(s_.dofs.size()));
+      if (fresh) s_.dofs.push_back({node, d});
+      folded_.push_back(it->second);
+    });
+    n_ = static_cast<long>(folded_.size());
+    if (n_ == 0) throw InputError(fmt::format("{}.dof: no degrees of freedom", where));
+    diagonal_.assign(static_cast<std::size_t>(n_), 0);
+  }
+  // Whole lines in [p, end) (the last may lack its newline only at the end of the file).
+  void lines(const char* p, const char* end) {
+    while (p < end) {
+      const char* eol = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+      if (!eol) eol = end;
+      ++line_;
+      line(p, eol);
+      p = eol + 1;
+    }
+  }
+  StoredStiffness finish() {
+    for (long k = 0; k < n_; ++k)
+      if (!diagonal_[k])
+        throw InputError(fmt::format("{}.sti: no diagonal entry for row {} (node {} dof {}): truncated?", where_, k + 1,
+                                     s_.dofs[folded_[k]][0], s_.dofs[folded_[k]][1]));
+    return std::move(s_);
+  }
+
+ private:
+  static bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+  void line(const char* p, const char* eol) {
+    const char* q = p;
+    while (q < eol && blank(*q)) ++q;
+    if (q == eol) return;
+    char* a = nullptr;
+    const long i = std::strtol(q, &a, 10);
+    char* b = nullptr;
+    const long j = a > q ? std::strtol(a, &b, 10) : 0;
+    char* c = nullptr;
+    const double v = b && b > a ? std::strtod(b, &c) : std::numeric_limits<double>::quiet_NaN();
+    const char* r = c ? c : q;
+    while (r < eol && blank(*r)) ++r;
+    if (!c || c == b || r != eol || i < 1 || j < i || j > n_ || !std::isfinite(v))
+      throw InputError(fmt::format("{}.sti line {}: expected 'row col value' with row <= col <= {}, got '{}'", where_,
+                                   line_, n_, std::string(p, eol)));
+    if (i == j) diagonal_[i - 1] = 1;
+    const int fa = folded_[i - 1], fb = folded_[j - 1];
+    // Folding two layers sums K over both ends: an entry between the twins of one dof counts twice.
+    if (fa == fb) s_.upper.emplace_back(fa, fa, i == j ? v : 2 * v);
+    else s_.upper.emplace_back(std::min(fa, fb), std::max(fa, fb), v);
+  }
+
+  std::string where_;
+  StoredStiffness s_;
+  std::vector<int> folded_;  // stored row -> row of s_
+  std::vector<char> diagonal_;
+  long n_ = 0;
+  std::size_t line_ = 0;
+};
+}  // namespace
+
+StoredStiffness parse_stored_stiffness(const std::string& sti, const std::string& dof, const std::string& where,
+                                       int layer_offset) {
+  StiffnessParser parser(dof, where, layer_offset);
+  parser.lines(sti.data(), sti.data() + sti.size());
+  return parser.finish();
+}
+
+StoredStiffness read_stored_stiffness(const std::filesystem::path& sti, const std::filesystem::path& dof,
+                                      const std::string& where, int layer_offset) {
+  StiffnessParser parser(read_file(dof), where, layer_offset);
+  std::FILE* f = std::fopen(sti.c_str(), "rb");
+  if (!f) throw ToolError(fmt::format("cannot open {}: {}", sti.string(), std::strerror(errno)));
+  // 8 MB at a time: the file of a fine body runs to 100 MB.
+  std::vector<char> buf(8u << 20);
+  std::size_t kept = 0;
+  for (;;) {
+    const std::size_t got = std::fread(buf.data() + kept, 1, buf.size() - kept, f);
+    const std::size_t have = kept + got;
+    if (got == 0) {
+      std::fclose(f);
+      parser.lines(buf.data(), buf.data() + have);
+      break;
+    }
+    const char* last = static_cast<const char*>(::memrchr(buf.data(), '\n', have));
+    if (!last) {  // one line longer than the buffer: not a matrix file
+      std::fclose(f);
+      throw InputError(fmt::format("{}.sti: a line longer than {} bytes", where, buf.size()));
+    }
+    const std::size_t whole = static_cast<std::size_t>(last - buf.data()) + 1;
+    try {
+      parser.lines(buf.data(), buf.data() + whole);
+    } catch (...) {
+      std::fclose(f);
+      throw;
+    }
+    kept = have - whole;
+    std::memmove(buf.data(), buf.data() + whole, kept);
+  }
+  return parser.finish();
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -43,12 +43,19 @@ ContactQpResult solve_contact_qp(const Eigen::MatrixXd& A, const Eigen::VectorXd
                                  double torque);
 
 // ccx's stored stiffness matrix (job.sti: "row col value", upper triangle, 1-based; job.dof:
-// "node.dof" per row). Throws InputError naming `where` on a malformed or truncated file.
+// "node.dof" per row). layer_offset > 0: a layered deck's (BodyDeckSpec::layered), whose node
+// id + layer_offset is the back-face twin of id: both faces move alike (the mirror symmetry of
+// in-plane loads), so their rows are summed into one (K folded: T' K T). Throws InputError naming
+// `where` on a malformed or truncated file.
 struct StoredStiffness {
   std::vector<std::array<int, 2>> dofs;  // (node id, dof 1..3) per row
   std::vector<Eigen::Triplet<double>> upper;  // upper triangle, 0-based
 };
-StoredStiffness parse_stored_stiffness(const std::string& sti, const std::string& dof, const std::string& where);
+StoredStiffness parse_stored_stiffness(const std::string& sti, const std::string& dof, const std::string& where,
+                                       int layer_offset = 0);
+// The same, streaming the .sti file (ToolError if it cannot be opened).
+StoredStiffness read_stored_stiffness(const std::filesystem::path& sti, const std::filesystem::path& dof,
+                                      const std::string& where, int layer_offset = 0);
 
 struct CondensedPair {
   std::string slave_surface, master_surface;  // names in Mesh::surfaces

@@ -5,7 +5,14 @@
 
 namespace gearval::fem {
 
-enum class Plane { stress, strain };
+// The 2-D section's state through the face width b. stress: plane stress (sigma_zz = 0), exact:
+// ccx's plane-strain elements with E* = E (1 + 2 nu) / (1 + nu)^2, nu* = nu / (1 + nu), which give
+// the plane-stress in-plane stiffness identically. strain: plane strain (eps_zz = 0). slab: ccx's
+// own plane-stress elements (CPS*), which are one layer of 3-D elements b thick with the thickness
+// strain free but linear through b and coupled by transverse shear: over a bending-dominated
+// section b thick (a tooth) they fall between plane stress and plane strain (a 5 mm deep, 14 mm
+// wide cantilever deflects 6.5 % less than in plane stress, at any mesh density).
+enum class Plane { stress, strain, slab };
 enum class ContactFormulation { node_to_surface, surface_to_surface };
 // What the pinion hub is loaded with: the torque T (CLOAD on the rigid hub), or prescribed
 // rotations bracketing the one that gives T, with the torque measured from the wheel-bore
@@ -38,10 +45,10 @@ enum class GciReference {
 };
 
 struct FemSettings {
-  Plane plane = Plane::stress;  // plane stress with thickness b (most TVMS papers), or strain
-  // Condensed by default (session 18): with mortar rows and the 0.05 mm tip edge round its study
-  // certifies the default level at a tenth of ccx's time and under half its memory. ccx's own
-  // penalty contact (surface-to-surface) remains the cross-check (fem/README.md, "Defaults").
+  Plane plane = Plane::stress;  // plane stress with thickness b (most TVMS papers), strain or slab
+  // Condensed by default: with mortar rows and the 0.05 mm tip edge round its study certifies the
+  // default level at a fraction of ccx's time and memory. ccx's own penalty contact
+  // (surface-to-surface) remains the cross-check (fem/README.md).
   ContactSolver contact_solver = ContactSolver::condensed;
   // Condensed solver: ccx re-solves both gears under the final contact forces at every n-th
   // position of a run (the first, n + 1-th, ...): a check of the matrix path, 7 s of a 20 s solve
@@ -80,7 +87,7 @@ struct FemSettings {
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)
   // Wall-clock limit per ccx solve [s]. A guard against a hung solve, not a budget: at level 4 a
   // solve took 311-568 s two at a time on 2 cores, and a campaign runs three at once (the study's
-  // two beside a sweep's), so 900 s (the limit up to session 11) was too close.
+  // two beside a sweep's), so 900 s would be too close.
   double timeout = 3600;
   bool ccx_keep_heap = true;  // CcxJob::keep_heap: faster solves, higher peak memory
   double tangent_step = 0.1;  // tangent stiffness from extra steps at (1 -/+ this) T

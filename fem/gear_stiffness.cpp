@@ -44,20 +44,27 @@ struct Edge {
   int a = 0, b = 0;
 };
 std::vector<Edge> boundary_edges(const Mesh& m, int body) {
-  std::map<std::pair<int, int>, Edge> open;
+  // Every element edge keyed by its sorted end points; a key seen once is on the boundary.
+  struct Key {
+    int lo, hi, a, b;
+  };
+  std::vector<Key> all;
   for (const auto& e : m.elements) {
     if (e.body != body) continue;
     for (int f = 1; f <= meshing::face_count(e.type); ++f) {
       const auto en = edge_nodes(e.type, f);
       const int a = e.nodes[en.a], b = e.nodes[en.b];
-      const auto key = std::minmax(a, b);
-      auto it = open.find(key);
-      if (it != open.end()) open.erase(it);
-      else open[key] = {a, b};
+      all.push_back({std::min(a, b), std::max(a, b), a, b});
     }
   }
+  std::sort(all.begin(), all.end(), [](const Key& x, const Key& y) { return x.lo != y.lo ? x.lo < y.lo : x.hi < y.hi; });
   std::vector<Edge> out;
-  for (const auto& [k, e] : open) out.push_back(e);
+  for (std::size_t i = 0; i < all.size();) {
+    std::size_t j = i + 1;
+    while (j < all.size() && all[j].lo == all[i].lo && all[j].hi == all[i].hi) ++j;
+    if (j - i == 1) out.push_back({all[i].a, all[i].b});
+    i = j;
+  }
   return out;
 }
 
@@ -344,13 +351,22 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     // No wheel boundary point lies beyond its tip circle: a pinion node farther than that plus the
     // watch distance from the wheel centre cannot be near it (skips most of the pinion's outline).
     const double reach = pair.wheel().tip_radius * (1 + 1e-9) + watch;
+    // Likewise a wheel edge wholly farther than the pinion's tip circle plus the watch distance
+    // from the pinion centre is near no pinion node.
+    std::vector<Edge> whl_near;
+    const double pin_reach = pair.pinion().tip_radius * (1 + 1e-9) + watch;
+    for (const auto& e : whl_edges) {
+      const Point A = P(e.a), B = P(e.b);
+      const double len = std::hypot(B.x - A.x, B.y - A.y);
+      if (std::hypot(A.x - model.pinion_centre[0], A.y - model.pinion_centre[1]) <= pin_reach + len) whl_near.push_back(e);
+    }
     for (int n : pin_boundary) {
       if (drive_nodes.count(n)) continue;
       if (std::hypot(P(n).x - model.wheel_centre[0], P(n).y - model.wheel_centre[1]) > reach) continue;
       bool near = false;
       // All wheel boundary edges, drive flanks included: the sign must come from the truly
       // nearest boundary feature (a non-drive edge alone gave false overlaps beside the wheel tip).
-      for (const auto& e : whl_edges)
+      for (const auto& e : whl_near)
         if (signed_distance(P(n), P(e.a), P(e.b)).second < watch) near = true, wsel.insert({e.a, e.b});
       if (near) coast_p.push_back(n);
     }

@@ -128,9 +128,9 @@ double first_increment(const Case& c, const analytic::GearPair& pair, double the
 
 // Peak memory of one solve at a mesh level [MB], for a scheduler's memory budget: the largest RSS
 // of each level in chen2021's shipped runs, rounded up (five teeth per gear). ccx contact (model
-// 0.9.0 study): 449 / 704 / 1183 / 2145 / 4088 MB at levels 0-4; condensed (studies and periods of
-// sessions 15-18; levels 2-5 from the rounded tooth's study of session 18, where every solve is
-// re-checked by ccx): 292 / 292 / 546 / 1049 / 1940 / 4090 MB at levels 0-5; times 1.9 per level beyond.
+// 0.9.0 study): 449 / 704 / 1183 / 2145 / 4088 MB at levels 0-4; condensed per position (levels
+// 2-5 from the rounded tooth's study, where every solve is re-checked by ccx): 292 / 292 / 546 /
+// 1049 / 1940 / 4090 MB at levels 0-5; times 1.9 per level beyond.
 // A bigger pair needs more.
 double expected_peak_memory_mb(int level, ContactSolver solver);
 // With fem.mesh_per_position = false: building both gear bodies (their two ccx runs at once

@@ -87,6 +87,47 @@ AnnulusResult annulus_torsion(const std::filesystem::path& dir, double a, double
   return r;
 }
 
+BeamResult beam_bending(const std::filesystem::path& dir, double length, double depth, double t, double moment,
+                        double youngs_modulus, double poisson_ratio, int cells_x, int cells_y, Plane plane) {
+  const meshing::Mesh mesh = beam_mesh(length, depth, cells_x, cells_y, true);
+  BodyDeckSpec spec;
+  spec.title = fmt::format("beam bending self-test L={} d={} t={} M={} plane {}", length, depth, t, moment,
+                           plane_name(plane));
+  spec.plane = plane;
+  spec.thickness = t;
+  spec.youngs_modulus = youngs_modulus;
+  spec.poisson_ratio = poisson_ratio;
+  spec.body = 0;
+  spec.clamps = {Clamp{"left", true, false}, Clamp{"centre", false, true}};
+  spec.store_matrix = false;
+  // Edge k of the loaded end runs over the nodes 2k, 2k + 1, 2k + 2 (bottom to top), h long:
+  // Simpson's rule integrates the quadratic shape functions times the linear traction exactly.
+  const double I = t * depth * depth * depth / 12, h = depth / cells_y;
+  const auto& right = mesh.node_sets.at("right");
+  std::map<int, double> fx;
+  for (int k = 0; k < cells_y; ++k)
+    for (int q = 0; q < 3; ++q) {
+      const int node = right.at(2 * k + q);
+      const double y = mesh.nodes.at(node - 1).y;
+      fx[node] += (q == 1 ? 4.0 : 1.0) / 6.0 * h * t * (-moment * y / I);
+    }
+  for (const auto& [node, f] : fx) spec.loads.push_back({node, f, 0.0});
+  const int watched = mesh.node_sets.at("right").at(cells_y);
+  spec.displacement_nodes = {watched};
+  CcxJob job;
+  job.name = "beam";
+  job.dir = dir;
+  job.deck = write_body_deck(mesh, spec);
+  job.timeout_s = 120;
+  job.expected = {{"displacements", "WATCH", 1.0, 1, 3}};
+  const CcxRun run = run_ccx(job);
+  BeamResult r;
+  r.deflection = run.dat.find("displacements", "WATCH", 1.0)->values.at(0)[1];
+  r.plane_stress = moment * length * length / (2 * youngs_modulus * I);
+  r.plane_strain = r.plane_stress * (1 - poisson_ratio * poisson_ratio);
+  return r;
+}
+
 HertzResult hertz_line_contact(const std::filesystem::path& dir, double radius, double approach,
                                double youngs_modulus, double poisson_ratio, double size_at_contact,
                                double penalty_factor, ContactFormulation contact) {

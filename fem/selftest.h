@@ -42,4 +42,17 @@ HertzResult hertz_line_contact_condensed(const std::filesystem::path& dir, doubl
                                          double youngs_modulus, double poisson_ratio, double size_at_contact,
                                          bool finite_sliding = false, bool mortar = false);
 
+// Beam `length` x `depth`, thickness t, in pure bending under an end moment M [N m]: x = 0 held in
+// x, its centre in y; the end x = length loaded by the consistent nodal forces of the linear
+// traction -M y / I (quad8: Simpson's weights, exact). The exact 2-D solution is quadratic, so
+// quad8 elements reproduce it: the end-centre deflection is M L^2 / (2 E' I), I = t d^3 / 12, with
+// E' = E in plane stress and E / (1 - nu^2) in plane strain (the slab has no exact value).
+struct BeamResult {
+  double deflection = 0;        // FE u_y at (length, 0) [m]
+  double plane_stress = 0;      // exact, plane stress [m]
+  double plane_strain = 0;      // exact, plane strain [m]
+};
+BeamResult beam_bending(const std::filesystem::path& dir, double length, double depth, double t, double moment,
+                        double youngs_modulus, double poisson_ratio, int cells_x, int cells_y, Plane plane);
+
 }  // namespace gearval::fem

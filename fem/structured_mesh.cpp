@@ -99,6 +99,23 @@ Mesh annulus_mesh(double a, double b, int radial, int circumferential, bool quad
   return m;
 }
 
+Mesh beam_mesh(double length, double depth, int cells_x, int cells_y, bool quadratic) {
+  if (!(length > 0 && depth > 0) || cells_x < 1 || cells_y < 2 || cells_y % 2)
+    throw InputError(fmt::format("beam_mesh: need a positive size and an even cells_y (got {})", cells_y));
+  Mesh m;
+  const Block blk = add_block(m, cells_x, cells_y, quadratic, false, true, 0, [&](double u, double v) {
+    return meshing::Node{length * u / cells_x, depth * (v / cells_y - 0.5)};
+  });
+  const int step = quadratic ? 1 : 2;
+  for (int v2 = 0; v2 <= 2 * cells_y; v2 += step) {
+    m.node_sets["left"].push_back(blk.id(0, v2));
+    m.node_sets["right"].push_back(blk.id(2 * cells_x, v2));
+  }
+  m.node_sets["centre"] = {blk.id(0, cells_y)};
+  for (std::size_t i = 0; i < m.elements.size(); ++i) m.element_sets["beam"].push_back(static_cast<int>(i + 1));
+  return m;
+}
+
 Mesh hertz_mesh(double radius, double width, double height, double size_at_contact, int cells_x, int cells_y) {
   if (!(radius > width && width > 0 && height > 0))
     throw InputError(fmt::format("hertz_mesh: need 0 < width < radius (width {}, radius {})", width, radius));

@@ -1,5 +1,6 @@
 // Structured meshes with exact answers, for self-tests of the FE chain (deck -> ccx -> parse):
-// a thick annulus in torsion (Lamé) and a 2-D Hertz line contact (cylinder on a flat).
+// a thick annulus in torsion (Lamé), a 2-D Hertz line contact (cylinder on a flat) and a beam in
+// pure bending.
 #pragma once
 #include "meshing/mesh_model.h"
 
@@ -17,6 +18,11 @@ meshing::Mesh annulus_mesh(double a, double b, int radial, int circumferential, 
 // "symmetry" (x = 0, without the "top" corner); surfaces "cylinder" (slave) and "flat" (master).
 meshing::Mesh hertz_mesh(double radius, double width, double height, double size_at_contact, int cells_x,
                          int cells_y);
+
+// Beam 0 <= x <= length, -depth/2 <= y <= depth/2 of `cells_x` x `cells_y` quads (quad8 if
+// `quadratic`; cells_y even). Node sets "left" (x = 0), "centre" (the node at the origin) and
+// "right" (x = length, bottom to top).
+meshing::Mesh beam_mesh(double length, double depth, int cells_x, int cells_y, bool quadratic);
 
 // Geometric grading: n + 1 points from 0 to length, first interval h0 (h0 * n <= length).
 std::vector<double> graded_points(double length, double h0, int n);

@@ -251,8 +251,7 @@ std::vector<JobOutcome> run_local(const JobCache& cache, const std::vector<Job>&
         outcomes[i] = *known;
       } else {
         // The cache's own writes (a full disk) fail the job, not the campaign: an exception
-        // escaping a worker thread would abort every other job with it (session 18, 60 GB of
-        // old work directories).
+        // escaping a worker thread would abort every other job with it.
         try {
           outcomes[i] = cache.execute(jobs[i], self);
         } catch (const std::exception& e) {

@@ -249,9 +249,13 @@ std::vector<CaseKey> build_schema() {
   {
     using fem::ContactFormulation;
     using fem::Plane;
-    s.push_back(choice("fem.plane", "stress", "plane stress with thickness b, or plane strain",
-                       {"stress", "strain"}, [](Case& c, const std::string& v) {
-                         c.fem.plane = v == "stress" ? Plane::stress : Plane::strain;
+    s.push_back(choice("fem.plane", "stress",
+                       "state through the face width b: stress (plane stress, exact: ccx plane-strain "
+                       "elements with E* = E (1 + 2 nu) / (1 + nu)^2, nu* = nu / (1 + nu)), strain "
+                       "(plane strain), or slab (ccx's CPS elements: one layer of 3-D elements b thick, "
+                       "stiffer than plane stress in bending)",
+                       {"stress", "strain", "slab"}, [](Case& c, const std::string& v) {
+                         c.fem.plane = v == "stress" ? Plane::stress : v == "strain" ? Plane::strain : Plane::slab;
                        }));
     s.push_back(choice("fem.contact", "surface_to_surface",
                        "contact formulation: surface_to_surface (converges at sharp tip corners; needs "
@@ -286,7 +290,7 @@ std::vector<CaseKey> build_schema() {
                      "with fem.contact_solver = condensed: a contact-surface vertex turning outward by more "
                      "than this is a convex corner, also constrained against the other surface (tooth tip "
                      "corners turn ~57 deg, chen2021's undercut pinion lip 9.6 deg, meshed involute vertices "
-                     "up to 6.1 deg at level 0; 10 up to session 16 left the lip out)",
+                     "up to 6.1 deg at level 0; 10 would leave the lip out)",
                      "rad", deg, 0, 90, [](Case& c, double v) { c.fem.condensed_corner_angle = v; }));
     s.push_back(choice("fem.condensed_constraints", "mortar",
                        "with fem.contact_solver = condensed: each slave node's gap is measured at the node "

@@ -15,7 +15,8 @@ function(gearval_add_test)
     GEARVAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     GEARVAL_BINARY="$<TARGET_FILE:gearval>"
     GEARVAL_PYTHON="${GEARVAL_PYTHON}")
-  catch_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}")
+  # A test name ctest cannot pass back to Catch (a ';' splits it) must fail, not pass unrun.
+  catch_discover_tests(${T_NAME} PROPERTIES LABELS "${T_LABELS}" FAIL_REGULAR_EXPRESSION "No test cases matched|No tests ran")
 endfunction()
 
 add_subdirectory(util)

@@ -2,8 +2,9 @@
 # Rotation control against torque control, with real ccx (chen2021_c025, level 0):
 # - node-to-surface contact solved both ways gives the same k: with the centred pass
 #   (fem.centred_pass = true) within 0.05 % (measured +0.024 / +0.017 % at the DTP / STP middles);
-#   from the bracketing pass alone (the default), whose samples lie 10 % apart, within 0.1 %
-#   (measured +0.030 / +0.058 %; model 0.9.0);
+#   from the bracketing pass alone (the default), whose samples lie 10 % apart, within 0.5 %
+#   (measured +0.015 / -0.282 %: at the STP middle a node-to-surface node changes state between
+#   the samples, which the centred pass resolves);
 # - surface-to-surface contact (the default; torque control cannot solve it: singular) solves
 #   under fem.load_control = auto and lands within the formulations' measured spread of the
 #   node-to-surface k (+0.04 / +0.20 % at chen2021's STP / DTP middles, level 1);
@@ -47,7 +48,7 @@ PY
 }
 compare "$work/n2s_centred/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 5e-4
 compare "$work/n2s_centred/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_tangent_N_per_m 5e-3
-compare "$work/n2s_rotation/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 1e-3
+compare "$work/n2s_rotation/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_N_per_m 5e-3
 compare "$work/n2s_rotation/tvms_fem.csv" "$work/torque/tvms_fem.csv" k_tangent_N_per_m 5e-3
 # The centred pass is a second ccx run; without it there is none.
 [[ -d $work/n2s_centred/work/N0_L0_p00/rotation_pass_2 && ! -e $work/n2s_rotation/work/N0_L0_p00/rotation_pass_2 ]] ||

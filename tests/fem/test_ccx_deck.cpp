@@ -43,8 +43,10 @@ TEST_CASE("Edge S-numbers follow the CalculiX face convention", "[fem][deck]") {
   CHECK(edge_nodes(ElementType::quad8, 2).mid == 5);
   CHECK(edge_nodes(ElementType::tri6, 3).mid == 5);
   CHECK_THROWS_AS(edge_nodes(ElementType::tri3, 4), gearval::InputError);
-  CHECK(element_name(ElementType::quad8, Plane::stress) == "CPS8");
+  // Plane stress runs on ccx's plane-strain elements (with E*, nu*); its CPS elements are the slab.
+  CHECK(element_name(ElementType::quad8, Plane::stress) == "CPE8");
   CHECK(element_name(ElementType::tri3, Plane::strain) == "CPE3");
+  CHECK(element_name(ElementType::quad4, Plane::slab) == "CPS4");
 }
 
 TEST_CASE("Deck: units header, plane element names, hub nodes max+1/max+2, steps", "[fem][deck]") {
@@ -54,7 +56,20 @@ TEST_CASE("Deck: units header, plane element names, hub nodes max+1/max+2, steps
   CHECK(d.ref_node == n + 1);
   CHECK(d.rot_node == n + 2);
   CHECK(d.text.find("Units: SI") != std::string::npos);
-  CHECK(count(d.text, "*ELEMENT, TYPE=CPS4") == 1);
+  CHECK(count(d.text, "*ELEMENT, TYPE=CPE4") == 1);
+  // Plane stress: E* = E (1 + 2 nu) / (1 + nu)^2, nu* = nu / (1 + nu) of basic_spec's E, nu.
+  {
+    const auto spec = basic_spec();
+    const double E = spec.youngs_modulus, nu = spec.poisson_ratio;
+    const PlaneMaterial pm = plane_material(Plane::stress, E, nu);
+    CHECK(pm.youngs_modulus == Approx(E * (1 + 2 * nu) / ((1 + nu) * (1 + nu))).epsilon(1e-15));
+    CHECK(pm.poisson_ratio == Approx(nu / (1 + nu)).epsilon(1e-15));
+    CHECK(d.text.find(fmt::format("*ELASTIC\n{:.12e}, {:.12e}\n", pm.youngs_modulus, pm.poisson_ratio)) != std::string::npos);
+    for (Plane p : {Plane::strain, Plane::slab}) {
+      CHECK(plane_material(p, E, nu).youngs_modulus == E);
+      CHECK(plane_material(p, E, nu).poisson_ratio == nu);
+    }
+  }
   CHECK(count(d.text, "*STEP") == 3);
   CHECK(d.text.find(fmt::format("*RIGID BODY, NSET=hub, REF NODE={}, ROT NODE={}", n + 1, n + 2)) != std::string::npos);
   // The torque goes on dof 3 of the ROT node; the other hub dofs are fixed.

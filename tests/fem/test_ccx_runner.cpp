@@ -111,7 +111,7 @@ TEST_CASE("Runner detects each failure mode and names job, reason and log", "[fe
   }
 }
 
-TEST_CASE("A job that fails after its required blocks returns them with the reason; otherwise it throws",
+TEST_CASE("A job that fails after its required blocks returns them with the reason, otherwise it throws",
           "[fem][runner]") {
   // Step 1's block written, then ccx gives up in step 2 (as in a tangent step that cuts back).
   const std::string body = std::string("printf '") + good_dat +

@@ -29,7 +29,7 @@ meshing::GearPairModel table1_mesh(double theta) {
 }
 }  // namespace
 
-TEST_CASE("Contact extent: tooth joins drive-side fillet, involute and tip land; involute is the flank",
+TEST_CASE("Contact extent: tooth joins drive-side fillet, involute and tip land, involute is the flank",
           "[fem][contact]") {
   auto model = table1_mesh(0.05);
   auto& m = model.mesh;
@@ -53,16 +53,23 @@ TEST_CASE("Contact extent: tooth joins drive-side fillet, involute and tip land;
         CHECK(seen.insert({f.element, f.face}).second);
         CHECK(m.elements.at(f.element - 1).body == body);
       }
-      // The tip land lies on the tip circle, the root part inside the involute start.
+      // The tip land lies on the tip circle, its edge rounds (tip_edge_radius deep) just inside.
       const analytic::GearPair pair({});  // g refers into it: a temporary would dangle
       const auto& g = std::string(gear) == "pinion" ? pair.pinion() : pair.wheel();
       const auto& centre = body == 0 ? model.pinion_centre : model.wheel_centre;
+      const double round = meshing::MeshSettings{}.tip_edge_radius;
+      REQUIRE(round > 0);
+      int on_circle = 0;
       for (const auto& f : tip) {
         const auto& e = m.elements.at(f.element - 1);
         const auto en = edge_nodes(e.type, f.face);
         const auto& a = m.nodes.at(e.nodes[en.a] - 1);
-        CHECK(std::hypot(a.x - centre[0], a.y - centre[1]) == Approx(g.tip_radius).epsilon(1e-9));
+        const double r = std::hypot(a.x - centre[0], a.y - centre[1]);
+        CHECK(r <= g.tip_radius * (1 + 1e-9));
+        CHECK(r >= g.tip_radius - round * (1 + 1e-6));
+        on_circle += std::abs(r - g.tip_radius) < 1e-9 * g.tip_radius;
       }
+      CHECK(on_circle >= 2);
     }
   // Building it twice replaces, not appends.
   const std::size_t n = m.surfaces.at("pinion_contact_0").size();
@@ -129,8 +136,8 @@ TEST_CASE("a sweep starts the positions beside the zone switches first", "[fem]"
 
 TEST_CASE("the study's switch and near-switch sentinels are the sweep's own positions", "[fem]") {
   // A sentinel beside a sweep position would measure a contact state the sweep never solves, and
-  // one at the wrong sweep position another state than its name says (session 8 first solved
-  // dtp_before_exit by hand at the grid point 0.000125 rad before theta_d, not 0.02 P before it).
+  // one at the wrong sweep position another state than its name says (dtp_before_exit solved at
+  // the grid point 0.000125 rad before theta_d is not the state 0.02 P before it).
   const analytic::GearPair pair(analytic::GearPairParameters{});
   const double P = pair.mesh_period(), td = pair.dtp_duration();
   const auto sweep = period_positions(pair, 24);

@@ -88,7 +88,7 @@ TEST_CASE("FE regression against gold values: condensed contact, the default (ch
       ++built;
       const std::string log = gearval::read_file(e.path());
       INFO(log);
-      CHECK(log.find("ccx check") != std::string::npos);
+      CHECK(log.find("ccx's static check (in the same run): displacements") != std::string::npos);
     }
   CHECK(built == 1);
 }
@@ -124,7 +124,7 @@ TEST_CASE("FE regression against gold values: ccx penalty contact, and the conde
 
 TEST_CASE("Condensed contact with node-to-segment rows agrees with ccx's contact (chen2021_c025, level 0)",
           "[fem][requires_ccx][condensed]") {
-  // Requirement: fem.condensed_constraints = "node_to_segment" (the rows up to session 17) reaches
+  // Requirement: fem.condensed_constraints = "node_to_segment" (the alternative rows) reaches
   // the solver, and its k agrees with the independent formulation, ccx's surface-to-surface penalty
   // contact on the same meshes (the ccx gold), within the 1 % the default rows are held to, with
   // the same FE zones and all checks passing.
@@ -149,9 +149,9 @@ TEST_CASE("Condensed contact with node-to-segment rows agrees with ccx's contact
 TEST_CASE("fem.condensed_corner_angle_deg decides whether chen2021's undercut lip is a constrained corner",
           "[fem][requires_ccx][condensed]") {
   // Requirement: the option reaches the solver, and at 7 deg (the default) the pinion's lip, which
-  // turns 9.6-9.8 deg at every level, is constrained against the wheel flank; at 10 deg (the value
-  // up to session 16) it is not, and under finite sliding it then crosses the wheel flank. On the
-  // sharp tooth with node-to-segment rows, where this was found: a round's vertices turn 7-14 deg
+  // turns 9.6-9.8 deg at every level, is constrained against the wheel flank; at 10 deg it is
+  // not, and under finite sliding it then crosses the wheel flank. On the sharp tooth with
+  // node-to-segment rows: a round's vertices turn 7-14 deg
   // each at level 0 and would be counted too, and mortar rows keep the lip off the flank anyway.
   const fs::path root = fs::temp_directory_path() / ("gearval_fem_corner_" + std::to_string(::getpid()));
   fs::remove_all(root);

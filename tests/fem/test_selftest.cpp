@@ -65,3 +65,24 @@ TEST_CASE("2-D Hertz line contact through the condensed solver: within 3 %", "[f
     CHECK(r.max_nodal_pressure == near(r.exact_peak_pressure, 0.03));
   }
 }
+
+TEST_CASE("Beam in pure bending: plane stress and plane strain exact, the CPS slab stiffer", "[fem][requires_ccx]") {
+  // Requirement: fem.plane = "stress" is plane stress and "strain" plane strain to the digits ccx
+  // prints (quad8 holds the exact quadratic field): u_y(L, 0) = M L^2 / (2 E' I). A 20 x 5 mm
+  // beam 14 mm thick, the proportions of a gear tooth. ccx's own plane-stress elements ("slab")
+  // are one layer of 3-D elements 14 mm thick: several per cent stiffer in bending.
+  const double L = 0.02, d = 0.005, t = 0.014, M = 10, E = 210e9, nu = 0.3;
+  const double exact_stress = M * L * L / (2 * E * t * d * d * d / 12);
+  for (auto [nx, ny] : {std::pair{4, 2}, std::pair{16, 8}}) {
+    const auto s = beam_bending(work("beam_stress"), L, d, t, M, E, nu, nx, ny, Plane::stress);
+    const auto e = beam_bending(work("beam_strain"), L, d, t, M, E, nu, nx, ny, Plane::strain);
+    const auto b = beam_bending(work("beam_slab"), L, d, t, M, E, nu, nx, ny, Plane::slab);
+    INFO(nx << " x " << ny << ": stress " << s.deflection << ", strain " << e.deflection << ", slab " << b.deflection
+            << " (exact " << s.plane_stress << " / " << s.plane_strain << ")");
+    CHECK(s.plane_stress == near(exact_stress, 1e-12));
+    CHECK(s.deflection == near(s.plane_stress, 2e-6));
+    CHECK(e.deflection == near(e.plane_strain, 2e-6));
+    CHECK(b.deflection < 0.98 * s.plane_stress);
+    CHECK(b.deflection > e.plane_strain);
+  }
+}

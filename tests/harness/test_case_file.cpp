@@ -78,7 +78,7 @@ TEST_CASE("Wrong types, ranges and choices are errors naming the key", "[case]")
 }
 
 TEST_CASE("The contact solver's options: defaults, overrides and range", "[case][fem]") {
-  // Defaults (cases/README.md, session 18): the condensed solver with mortar rows, finite sliding
+  // Defaults (cases/README.md): the condensed solver with mortar rows, finite sliding
   // and corners above 7 deg, on teeth with a 0.05 mm tip edge round.
   const Case d = parse_case("", "empty.toml");
   CHECK(d.fem.contact_solver == gearval::fem::ContactSolver::condensed);

@@ -65,7 +65,7 @@ TEST_CASE("A finished job is published whole and validated by checksum", "[campa
   fs::remove_all(root);
 }
 
-TEST_CASE("Failures are recorded with reason and log; success clears the record", "[campaign]") {
+TEST_CASE("Failures are recorded with reason and log, success clears the record", "[campaign]") {
   const fs::path root = fs::temp_directory_path() / "gearval_cache_fail";
   fs::remove_all(root);
   const JobCache cache(root);

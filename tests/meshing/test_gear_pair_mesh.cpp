@@ -95,8 +95,8 @@ double inv(double x) { return std::tan(x) - x; }
 
 TEST_CASE("all element Jacobians are positive and elements counter-clockwise", "[mesh]") {
   // Default settings: 0.05 mm tip edge rounds on every fine tooth. Level 1 too: there Blossom
-  // wrapped quads round the rounds (two outline edges at 170 deg, scaled Jacobian 0.17) until
-  // such quads were split (session 18).
+  // wraps quads round the rounds (two outline edges at 170 deg, scaled Jacobian 0.17) unless such
+  // quads are split.
   struct Variant {
     ElementType type;
     int level;

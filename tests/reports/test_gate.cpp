@@ -106,7 +106,7 @@ TEST_CASE("Missing wear states and metrics fail, absolute compares the magnitude
   CHECK(verdict_line(out).rfind("Gate FAIL: 1 of 3 checks passed, 2 failed, 0 inconclusive.", 0) == 0);
 }
 
-TEST_CASE("Overall verdict: PASS only if all pass; INCONCLUSIVE beats PASS, FAIL beats both", "[gate]") {
+TEST_CASE("Overall verdict: PASS only if all pass, INCONCLUSIVE beats PASS, FAIL beats both", "[gate]") {
   CheckResult p, f, i;
   p.verdict = Verdict::pass;
   f.verdict = Verdict::fail;
