@@ -75,6 +75,7 @@ std::string image(const CondensedGears& p) {
   for (const auto& w : p.mesh.warnings) binary::put_string(out, w);
   binary::put(out, p.mesh.mesh_seconds);
   binary::put(out, p.wall_s);
+  binary::put(out, p.own_rss_mb);
   const std::string sum = sha256_hex(out);
   out += sum;
   return out;
@@ -101,6 +102,7 @@ CondensedGears from_image(const std::string& in, const std::string& key, const s
   for (std::uint64_t i = 0; i < nw; ++i) p.mesh.warnings.push_back(r.get_string());
   p.mesh.mesh_seconds = r.get<double>();
   p.wall_s = r.get<double>();
+  p.own_rss_mb = r.get<double>();
   if (pos != body.size()) throw InputError(where + ": trailing bytes");
   return p;
 }
@@ -167,8 +169,8 @@ std::shared_ptr<CondensedGears> build(const Case& c, const BodyRequest& rq, cons
   }
   struct rusage self {};
   ::getrusage(RUSAGE_SELF, &self);
-  log += fmt::format("total {:.2f} s; gearval's own peak resident memory so far {:.0f} MB\n", p->wall_s,
-                     static_cast<double>(self.ru_maxrss) / 1024.0);
+  p->own_rss_mb = static_cast<double>(self.ru_maxrss) / 1024.0;
+  log += fmt::format("total {:.2f} s; gearval's own peak resident memory so far {:.0f} MB\n", p->wall_s, p->own_rss_mb);
   write_file_atomic(rq.work / "bodies.txt", log);
   std::fprintf(stderr, "gearval fem: condensed the gear bodies of %s at level %d in %.1f s (%zu + %zu nodes)\n",
                c.name.c_str(), rq.level, p->wall_s, p->mesh.body[0].nodes.size(), p->mesh.body[1].nodes.size());
@@ -274,10 +276,10 @@ std::shared_ptr<const CondensedGears> condensed_gears(const Case& c, const BodyR
 }
 
 std::string bodies_csv(const CondensedGears& p) {
-  std::string out = "gear,key,nodes,elements,free_dofs,load_nodes,interest_nodes,min_scaled_jacobian,check_displacement,check_support\n";
+  std::string out = "level,gear,key,nodes,elements,free_dofs,load_nodes,interest_nodes,min_scaled_jacobian,check_displacement,check_support\n";
   for (int b = 0; b < 2; ++b) {
     const CondensedBody& cb = p.body[b];
-    out += fmt::format("{},{},{},{},{},{},{},{:.6g},{:.3e},{:.3e}\n", b == 0 ? "pinion" : "wheel", p.key,
+    out += fmt::format("{},{},{},{},{},{},{},{},{:.6g},{:.3e},{:.3e}\n", p.mesh.settings.level, b == 0 ? "pinion" : "wheel", p.key,
                        p.mesh.body[b].nodes.size(), p.mesh.body[b].elements.size(), cb.free_dofs, cb.load_nodes.size(),
                        cb.interest_nodes.size(), p.mesh.quality[b].min_scaled_jacobian, cb.check_displacement,
                        cb.check_reaction);
@@ -286,12 +288,14 @@ std::string bodies_csv(const CondensedGears& p) {
 }
 
 std::string bodies_timing_csv(const CondensedGears& p) {
-  std::string out = "gear,mesh_s,ccx_s,read_s,factor_s,condense_s,check_s,max_rss_MB,total_s,from_store\n";
+  // max_rss_MB: this gear's ccx run; gearval_max_rss_MB: the process that built both (the gears'
+  // ccx runs and gearval's own work overlap: a body job needs about their sum).
+  std::string out = "level,gear,mesh_s,ccx_s,read_s,factor_s,condense_s,check_s,max_rss_MB,gearval_max_rss_MB,total_s,from_store\n";
   for (int b = 0; b < 2; ++b) {
     const CondensedBody& cb = p.body[b];
-    out += fmt::format("{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.0f},{:.3f},{}\n", b == 0 ? "pinion" : "wheel",
-                       p.mesh.mesh_seconds, cb.ccx_s, cb.read_s, cb.factor_s, cb.condense_s, cb.check_s,
-                       cb.max_rss_kb / 1024.0, p.wall_s, p.from_store ? 1 : 0);
+    out += fmt::format("{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.0f},{:.0f},{:.3f},{}\n", p.mesh.settings.level,
+                       b == 0 ? "pinion" : "wheel", p.mesh.mesh_seconds, cb.ccx_s, cb.read_s, cb.factor_s, cb.condense_s,
+                       cb.check_s, cb.max_rss_kb / 1024.0, p.own_rss_mb, p.wall_s, p.from_store ? 1 : 0);
   }
   return out;
 }

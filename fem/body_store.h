@@ -24,6 +24,7 @@ struct CondensedGears {
   std::array<CondensedBody, 2> body; // pinion, wheel
   bool from_store = false;           // read from the store directory (metadata)
   double mesh_s = 0, wall_s = 0;     // meshing, and everything it took to build [s] (metadata)
+  double own_rss_mb = 0;             // peak resident memory of the building process [MB] (metadata)
 };
 
 struct BodyRequest {

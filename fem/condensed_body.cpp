@@ -176,8 +176,10 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   out.max_rss_kb = run.max_rss_kb;
   const auto sti = job.dir / "job.sti", dof = job.dir / "job.dof";
   std::error_code ec;
-  // The mass matrix comes with MATRIXSTORAGE and is never used.
+  // The mass matrix comes with MATRIXSTORAGE, the results file with the check's static step;
+  // neither is read (the check reads job.dat).
   std::filesystem::remove(job.dir / "job.mas", ec);
+  std::filesystem::remove(job.dir / "job.frd", ec);
   if (!std::filesystem::exists(sti, ec) || !std::filesystem::exists(dof, ec))
     throw ToolError(fmt::format("ccx job '{}' wrote no stiffness matrix (job.sti / job.dof) (log: {})", job.name,
                                 (job.dir / "stdout.txt").string()));

@@ -893,8 +893,10 @@ double expected_peak_memory_mb(int level, ContactSolver solver) {
 }
 
 double expected_body_memory_mb(int level) {
-  // Level 3: the two ccx matrix runs side by side, 1205 + 1599 MB.
-  return 2900 * std::pow(1.9, level - 3);
+  static const std::array<double, 4> measured = {700, 1160, 2150, 4370};  // levels 2-5
+  if (level <= 2) return measured.front();
+  if (level <= 5) return measured[static_cast<std::size_t>(level - 2)];
+  return measured.back() * std::pow(2.0, level - 5);
 }
 
 double expected_position_memory_mb(int level) { return 400 * std::pow(1.9, level - 3); }

@@ -126,15 +126,16 @@ bool load_extended_candidate(const analytic::GearPair& pair, double theta);
 // candidate, fem.first_increment elsewhere.
 double first_increment(const Case& c, const analytic::GearPair& pair, double theta);
 
-// Peak memory of one solve at a mesh level [MB], for a scheduler's memory budget: the largest RSS
-// of each level in chen2021's shipped runs, rounded up (five teeth per gear). ccx contact (model
-// 0.9.0 study): 449 / 704 / 1183 / 2145 / 4088 MB at levels 0-4; condensed per position (levels
-// 2-5 from the rounded tooth's study, where every solve is re-checked by ccx): 292 / 292 / 546 /
-// 1049 / 1940 / 4090 MB at levels 0-5; times 1.9 per level beyond.
-// A bigger pair needs more.
+// Peak memory of one solve on a mesh per position at a mesh level [MB], for a scheduler's memory
+// budget: ccx contact 449 / 704 / 1183 / 2145 / 4088 MB at levels 0-4, condensed per position
+// 292 / 292 / 546 / 1049 / 1940 / 4090 MB at levels 0-5 (chen2021, five teeth per gear, when ccx
+// still expanded 2-D elements itself: an upper bound since), times 1.9 per level beyond. A bigger
+// pair needs more.
 double expected_peak_memory_mb(int level, ContactSolver solver);
-// With fem.mesh_per_position = false: building both gear bodies (their two ccx runs at once
-// dominate), and one position's solve with the bodies stored [MB] (chen2021's measured runs).
+// With fem.mesh_per_position = false: building both gear bodies (both ccx runs and gearval's own
+// work at once: the sum of their peaks in chen2021's shipped bodies_timing.csv, 700 / 1160 / 2150
+// / 4370 MB at levels 2-5, level 2's below, times 2 per level beyond), and one position's solve
+// with the bodies stored (400 MB at level 3, times 1.9 per level) [MB].
 double expected_body_memory_mb(int level);
 double expected_position_memory_mb(int level);
 

@@ -97,7 +97,7 @@ Plan plan_campaign(const CampaignOptions& o) {
         b.key = sha256_hex(fmt::format("bodies\nlevel={}\ncycles={}\n", l, number_arg(cycles)) + base);
         b.args = {"fem-bodies", case_path.string(), "--level", std::to_string(l), "--cycles", number_arg(cycles),
                   "--body-store", store.string(), "--out", "{out}"};
-        b.outputs = {"bodies.csv"};
+        b.outputs = {"bodies.csv", "bodies_timing.csv"};
         b.memory_mb = fem::expected_body_memory_mb(l);
         plan.jobs.push_back(b);
       }
@@ -346,6 +346,9 @@ void assemble_case(const JobCache& cache, const Plan& plan, const std::vector<Jo
   std::vector<std::pair<std::pair<double, double>, std::string>> rows;
   std::string header;
   json failed = json::array();
+  // The bodies' records, every level's rows in one file each, by level.
+  std::map<std::string, std::map<int, std::string>> body_rows;  // file -> level -> rows
+  std::map<std::string, std::string> body_header;
   for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
     const Job& j = plan.jobs[i];
     if (j.case_name != name) continue;
@@ -368,7 +371,18 @@ void assemble_case(const JobCache& cache, const Plan& plan, const std::vector<Jo
       continue;
     }
     const fs::path entry = cache.entry(j);
-    if (j.kind == "bodies") continue;  // an artefact of the store, not a result
+    if (j.kind == "bodies") {  // the bodies themselves are the store's; their records are the case's
+      for (const char* f : {"bodies.csv", "bodies_timing.csv"}) {
+        if (!fs::exists(entry / f)) continue;
+        const std::string text = read_file(entry / f);
+        const std::size_t eol = text.find('\n');
+        if (eol == std::string::npos) continue;
+        body_header[f] = text.substr(0, eol + 1);
+        const CsvData d = parse_csv(text, (entry / f).string());
+        body_rows[f][d.rows.empty() ? 0 : static_cast<int>(d.number(0, "level"))] += text.substr(eol + 1);
+      }
+      continue;
+    }
     if (j.kind == "wear" || j.kind == "convergence") {  // flat layout: later stages read DIR/<case>/*.csv
       for (const auto& e : fs::directory_iterator(entry))
         if (e.path().extension() == ".csv")
@@ -390,6 +404,11 @@ void assemble_case(const JobCache& cache, const Plan& plan, const std::vector<Jo
     std::string text = header + "\n";
     for (const auto& r : rows) text += r.second + "\n";
     write_file_atomic(out / "tvms_fem.csv", text);
+  }
+  for (const auto& [f, levels] : body_rows) {
+    std::string text = body_header[f];
+    for (const auto& [level, r] : levels) text += r;
+    write_file_atomic(out / f, text);
   }
   write_file_atomic(out / "failed_jobs.json", failed.dump(2) + "\n");
 }

@@ -249,37 +249,35 @@ TEST_CASE("rotation control: the rotation at a torque comes from the two samples
   CHECK(interpolate_rotation(T2, th2, 350) == Approx(3.0 + 100.0 / 150.0));
 }
 
-TEST_CASE("a campaign budgets each FE job the peak memory its level took in the shipped runs", "[fem]") {
-  // The tables behind expected_peak_memory_mb are the largest RSS per level of chen2021's shipped
-  // runs of each solver: a new run that needs more memory makes this fail until the table follows it.
-  using gearval::fem::ContactSolver;
-  const auto peaks = [](std::initializer_list<const char*> files) {
-    std::map<int, double> peak;
-    for (const char* f : files) {
-      const auto path = std::string(GEARVAL_SOURCE_DIR) + "/reports/results/chen2021/" + f;
-      const auto t = gearval::parse_csv(gearval::read_file(path), path);
-      for (std::size_t i = 0; i < t.rows.size(); ++i) {
-        const int level = static_cast<int>(t.number(i, "level"));
-        peak[level] = std::max(peak[level], t.number(i, "max_rss_MB"));
-      }
-    }
-    return peak;
-  };
-  const auto check = [](const std::map<int, double>& peak, ContactSolver solver, std::size_t levels) {
-    REQUIRE(peak.size() == levels);
-    for (const auto& [level, mb] : peak) {
-      INFO("level " << level << ": shipped peak " << mb << " MB");
-      CHECK(gearval::fem::expected_peak_memory_mb(level, solver) >= mb);
-      CHECK(gearval::fem::expected_peak_memory_mb(level, solver) < mb + 1);
-    }
-    // Beyond the runs: 1.9 times per level, the studies' own growth (1.6-2.0).
-    const int finest = peak.rbegin()->first;
-    CHECK(gearval::fem::expected_peak_memory_mb(finest + 1, solver) ==
-          Approx(1.9 * gearval::fem::expected_peak_memory_mb(finest, solver)));
-  };
-  check(peaks({"ccx_penalty/convergence_timing.csv"}), ContactSolver::ccx, 5);
-  check(peaks({"condensed_study/levels0-4/convergence_timing.csv", "condensed_study/levels2-5/convergence_timing.csv",
-               "condensed_study/period_L3/tvms_fem_timing.csv", "condensed_study/finite7_levels2-5/convergence_timing.csv",
-               "condensed_study/finite7_campaign/tvms_fem_timing.csv", "convergence_timing.csv"}),
-        ContactSolver::condensed, 6);
+TEST_CASE("a campaign budgets each body and position job the peak memory its level took in the shipped runs",
+          "[fem]") {
+  // The budgets behind expected_body_memory_mb / expected_position_memory_mb follow chen2021's
+  // shipped campaign (bodies_timing.csv: both gears' ccx runs and the building process, which
+  // overlap; convergence_timing.csv: the study's solves): at least the measured peak, bodies at
+  // most 15 % above it. A run that needs more fails this until the table follows.
+  const std::string dir = std::string(GEARVAL_SOURCE_DIR) + "/reports/results/chen2021/";
+  const auto bodies = gearval::parse_csv(gearval::read_file(dir + "bodies_timing.csv"), "bodies_timing.csv");
+  std::map<int, double> body_peak;
+  for (std::size_t i = 0; i < bodies.rows.size(); ++i) {
+    const int level = static_cast<int>(bodies.number(i, "level"));
+    // Two rows per level (pinion, wheel): their ccx peaks, and the builder's own peak once.
+    body_peak[level] += bodies.number(i, "max_rss_MB") + 0.5 * bodies.number(i, "gearval_max_rss_MB");
+  }
+  REQUIRE(body_peak.size() >= 3);
+  for (const auto& [level, mb] : body_peak) {
+    INFO("level " << level << ": shipped body peak " << mb << " MB");
+    CHECK(gearval::fem::expected_body_memory_mb(level) >= mb);
+    CHECK(gearval::fem::expected_body_memory_mb(level) <= 1.15 * mb);
+  }
+  // The study job solves every level's sentinels in one process, budgeted at its finest level.
+  const auto study = gearval::parse_csv(gearval::read_file(dir + "convergence_timing.csv"), "convergence_timing.csv");
+  double study_peak = 0;
+  int finest = 0;
+  for (std::size_t i = 0; i < study.rows.size(); ++i) {
+    study_peak = std::max(study_peak, study.number(i, "max_rss_MB"));
+    finest = std::max(finest, static_cast<int>(study.number(i, "level")));
+  }
+  REQUIRE(study_peak > 0);
+  INFO("study peak " << study_peak << " MB, finest level " << finest);
+  CHECK(gearval::fem::expected_position_memory_mb(finest) >= study_peak);
 }
