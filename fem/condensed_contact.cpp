@@ -221,6 +221,11 @@ StoredStiffness read_stored_stiffness(const std::filesystem::path& sti, const st
 // ---------------------------------------------------------------------------------------------
 namespace {
 
+// True when the point (x, y) from the origin is certainly no nearer than `best` (so the nearest-
+// segment searches skip std::hypot there): the squared length, rounded to within a few ulp, is
+// compared with a margin, and only the undecided cases reach hypot.
+inline bool no_nearer(double x, double y, double best) { return x * x + y * y > best * best * (1 + 1e-12); }
+
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
@@ -319,7 +324,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const Vec A = X(a), B = X(b);
         const double dx = B.x - A.x, dy = B.y - A.y, L2 = dx * dx + dy * dy;
         const double t = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
-        const double qx = A.x + t * dx, qy = A.y + t * dy, d = std::hypot(S.x - qx, S.y - qy);
+        const double qx = A.x + t * dx, qy = A.y + t * dy;
+        if (no_nearer(S.x - qx, S.y - qy, best)) continue;
+        const double d = std::hypot(S.x - qx, S.y - qy);
         if (d >= best) continue;
         best = d;
         Vec n{dy, -dx};  // right of a->b: outward for counter-clockwise elements
@@ -676,6 +683,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const Vec A = position(a, mb), B = position(b, mb);
         const double dx = B.x - A.x, dy = B.y - A.y, L2 = dx * dx + dy * dy;
         const double tt = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
+        if (no_nearer(S.x - (A.x + tt * dx), S.y - (A.y + tt * dy), best)) continue;
         const double d = std::hypot(S.x - (A.x + tt * dx), S.y - (A.y + tt * dy));
         if (d >= best) continue;
         best = d;
@@ -802,7 +810,9 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const Vec A{A0.x + ua.x, A0.y + ua.y}, B{B0.x + ub.x, B0.y + ub.y};
         const double dx = B.x - A.x, dy = B.y - A.y, L2 = dx * dx + dy * dy;
         const double tt = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
-        const double qx = A.x + tt * dx, qy = A.y + tt * dy, d = std::hypot(S.x - qx, S.y - qy);
+        const double qx = A.x + tt * dx, qy = A.y + tt * dy;
+        if (no_nearer(S.x - qx, S.y - qy, best)) continue;
+        const double d = std::hypot(S.x - qx, S.y - qy);
         if (d >= best) continue;
         best = d;
         const double L = std::sqrt(L2);

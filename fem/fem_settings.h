@@ -79,9 +79,9 @@ struct FemSettings {
   // 100 since model 0.9.0: the tip-corner elements are h/8, and at 10 S2S was still 0.5 % soft
   // there at every level (10 -> 100: +0.81 / +0.52 / +0.52 % at L1-L3; 100 -> 1000: +0.04 %).
   double penalty_factor = 100.0;
-  int level = 3;          // mesh level of FE solves (overrides mesh.level): the coarsest level the
-                          // model 0.9.0 study certifies for chen2021 (GCI 0.842 %; level 1: 1.539 %,
-                          // level 2: 1.054 %; fem/README.md, "Default level")
+  int level = 3;          // mesh level of FE solves (overrides mesh.level): chen2021's study
+                          // certifies level 2 (largest GCI 0.733 %), level 3 has 0.554 %
+                          // (fem/README.md, "Default level")
   int positions = 24;     // positions per mesh period (sweep default)
   std::vector<double> cycles = {0.0, 2.25e5};  // wear states a campaign solves (Table 2's)
   int threads = 1;        // ccx threads per solve: positions run in parallel instead (fem.md §4)

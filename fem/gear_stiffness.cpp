@@ -391,10 +391,18 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
       if (it != u.end()) p.x += it->second.x, p.y += it->second.y;
       return p;
     };
+    // The wheel edges' deformed ends and pseudo-normals once, not per pinion node.
+    const std::size_t m = coast_w.size();
+    std::vector<Point> ea(m), eb(m), na(m), nb(m);
+    for (std::size_t k = 0; k < m; ++k) {
+      ea[k] = at(coast_w[k].a), eb[k] = at(coast_w[k].b);
+      na[k] = pseudo_normal[coast_w[k].a], nb[k] = pseudo_normal[coast_w[k].b];
+    }
     for (int n : coast_p) {
+      const Point p = at(n);
       double best = std::numeric_limits<double>::infinity(), best_signed = 0;
-      for (const auto& e : coast_w) {
-        const auto [sd, d] = signed_distance(at(n), at(e.a), at(e.b), pseudo_normal[e.a], pseudo_normal[e.b]);
+      for (std::size_t k = 0; k < m; ++k) {
+        const auto [sd, d] = signed_distance(p, ea[k], eb[k], na[k], nb[k]);
         if (d < best) best = d, best_signed = sd;
       }
       g = std::min(g, best_signed);

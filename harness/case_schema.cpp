@@ -270,7 +270,7 @@ std::vector<CaseKey> build_schema() {
                        "who solves the flank contact: condensed (ccx's stiffness matrix of each gear, exact "
                        "frictionless contact solved by gearval, re-checked by ccx; 10x faster than ccx, half "
                        "the memory) or ccx (penalty contact in ccx's Newton loop, fem.contact and "
-                       "fem.load_control apply; the cross-check: fem/README.md, \"Defaults\")",
+                       "fem.load_control apply; the cross-check: fem/README.md, \"Options and defaults\")",
                        {"ccx", "condensed"}, [](Case& c, const std::string& v) {
                          c.fem.contact_solver = v == "ccx" ? fem::ContactSolver::ccx : fem::ContactSolver::condensed;
                        }));
@@ -340,8 +340,8 @@ std::vector<CaseKey> build_schema() {
     s.push_back(real("fem.penalty_factor", 100,
                      "contact penalty K = factor E / h_flank (h_flank the mean involute edge)", "", 1, 0,
                      1e6, [](Case& c, double v) { c.fem.penalty_factor = v; }));
-    s.push_back(integer("fem.level", 3, "mesh level of FE solves: the coarsest level the model 0.9.0 study "
-                        "certifies for chen2021 (GCI 0.842 %; level 1 1.539 %, level 2 1.054 %; fem/README.md, "
+    s.push_back(integer("fem.level", 3, "mesh level of FE solves: chen2021's study certifies level 2 (largest "
+                        "GCI 0.733 %); level 3 has 0.554 %, a margin under the 1 % limit (fem/README.md, "
                         "\"Default level\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;

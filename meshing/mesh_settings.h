@@ -41,7 +41,7 @@ struct MeshSettings {
   // Refine at the drive-flank ends (involute start, tip corner) of a pair whose kinematic contact
   // lies off the involutes (the undercut c* = 0.5 pinion at the STP->DTP switch), where the
   // contact-point refinement has no vertex to sit on: without it that switch did not converge up
-  // to level 4 (fem/README.md, "Verdict on convergence").
+  // to level 4 (fem/README.md, "Mesh convergence and the default level").
   bool refine_off_flank_contact = true;
   // With it, the involute start of such a pair's teeth gets the tip-corner size too: there the
   // undercut pinion's lip (involute meets trochoid in a convex edge) bears on the wheel; without
