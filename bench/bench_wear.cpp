@@ -1,5 +1,5 @@
 // Wear evolution of the Table 1 case (cases/chen2021.toml) to N = 1e6 at default [wear]
-// settings, on one core. Target (issue 3): <= 1 s for the evolution.
+// settings, on one core. Target: <= 1 s for the evolution.
 //   build/bench/bench_wear --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 

@@ -17,17 +17,17 @@ target_link_libraries(gearval PRIVATE gearval::case gearval::analytic gearval::c
 target_compile_definitions(gearval PRIVATE
   GEARVAL_VERSION="${PROJECT_VERSION}" GEARVAL_MODEL_VERSION="${GEARVAL_MODEL_VERSION}")
 
-# compare, report, gate (issue 6): the report script runs with the pinned interpreter.
+# compare, report, gate: the report script runs with the pinned interpreter.
 target_sources(gearval PRIVATE cmd_report.cpp)
 target_link_libraries(gearval PRIVATE gearval::reports nlohmann_json::nlohmann_json)
 target_compile_definitions(gearval PRIVATE
   GEARVAL_PYTHON="${GEARVAL_PYTHON}" GEARVAL_REPORT_SCRIPT="${PROJECT_SOURCE_DIR}/reports/make_report.py")
 
-# fem (issue 5): CalculiX reference solves.
+# fem: CalculiX reference solves.
 target_sources(gearval PRIVATE cmd_fem.cpp)
 target_link_libraries(gearval PRIVATE gearval::fem)
 
-# mesh (issue 4): Gmsh gear-pair meshes; the picture is drawn by the pinned interpreter.
+# mesh: Gmsh gear-pair meshes; the picture is drawn by the pinned interpreter.
 target_sources(gearval PRIVATE cmd_mesh.cpp)
 target_link_libraries(gearval PRIVATE gearval::meshing)
 target_compile_definitions(gearval PRIVATE

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Isolation runs for the Table 2 comparison (issue 6): one modelling change per run, FE and
+# Isolation runs for the Table 2 comparison: one modelling change per run, FE and
 # compare at the same four positions of the main sweep's 24-position grid (two DTP, two STP),
 # healthy gears. Each run writes DIR/isolation/<name>/ (tvms_fem.csv + a `gearval compare` output),
 # which `gearval report DIR` tabulates.
