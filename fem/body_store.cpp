@@ -63,7 +63,15 @@ meshing::Mesh get_mesh(binary::Reader& r) {
 }
 
 std::string image(const CondensedGears& p) {
-  std::string out = magic;
+  // Reserved whole: a string grown by doubling would hold two copies of the compliance blocks at a
+  // reallocation, the peak of a body build. Untouched capacity is not resident.
+  std::size_t bytes = 1u << 20;
+  for (int b = 0; b < 2; ++b)
+    bytes += sizeof(double) * static_cast<std::size_t>(p.body[b].compliance.size() + p.body[b].support.size()) +
+             64 * (p.mesh.body[b].nodes.size() + p.mesh.body[b].elements.size() + p.body[b].interest_nodes.size());
+  std::string out;
+  out.reserve(bytes);
+  out = magic;
   binary::put_string(out, p.key);
   binary::put(out, static_cast<std::uint8_t>(p.mesh.worn_geometry));
   for (int b = 0; b < 2; ++b) {

@@ -262,7 +262,7 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   const int m = static_cast<int>(std::count_if(kept_of.begin(), kept_of.end(), [](int c) { return c > 0; }));
   const int nl = static_cast<int>(std::count(kept_of.begin(), kept_of.end(), 2));  // free load dofs
   const int n1 = m - nl;
-  Eigen::MatrixXd Lkk = Eigen::MatrixXd::Zero(m, m);
+  Eigen::MatrixXd Lkk;  // allocated once the factorisation's own workspace is gone
   std::vector<int> kept_at(static_cast<std::size_t>(m));  // trailing position -> free row
   {
     cholmod_common cm;
@@ -295,8 +295,14 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
       kept_at[r] = P[n - m + r];
       if (kept_of[kept_at[r]] != (r < n1 ? 1 : 2)) throw fail("the ordering did not put the kept dofs last");
     }
-    // The trailing columns straight from the supernodes: supernode s holds columns
-    // super[s] .. super[s+1]-1 over the rows s[pi[s]] .., column-major at px[s].
+    // The trailing columns straight from the supernodes (supernode s holds columns
+    // super[s] .. super[s+1]-1 over the rows s[pi[s]] .., column-major at px[s]), their lower
+    // triangle packed by columns: the factor goes before the dense block is unpacked, so the two
+    // never coexist (two bodies condense at once; this sets the build's peak memory).
+    auto packed_at = [m](int r, int c) {
+      return static_cast<std::size_t>(c) * m - static_cast<std::size_t>(c) * (c - 1) / 2 + static_cast<std::size_t>(r - c);
+    };
+    std::vector<double> packed(static_cast<std::size_t>(m) * (m + 1) / 2, 0.0);
     const int* sup = static_cast<const int*>(L->super);
     const int* spi = static_cast<const int*>(L->pi);
     const int* spx = static_cast<const int*>(L->px);
@@ -307,11 +313,14 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
       const int rows = spi[sn + 1] - spi[sn];
       for (int j = std::max(sup[sn], n - m); j < sup[sn + 1]; ++j)
         for (int q = 0; q < rows; ++q)
-          if (const int r = srow[spi[sn] + q]; r >= n - m)
-            Lkk(r - (n - m), j - (n - m)) = Lx[spx[sn] + static_cast<std::ptrdiff_t>(j - sup[sn]) * rows + q];
+          if (const int r = srow[spi[sn] + q]; r >= j)
+            packed[packed_at(r - (n - m), j - (n - m))] = Lx[spx[sn] + static_cast<std::ptrdiff_t>(j - sup[sn]) * rows + q];
     }
     cholmod_free_factor(&L, &cm);
     cholmod_finish(&cm);
+    Lkk = Eigen::MatrixXd::Zero(m, m);
+    for (int c = 0; c < m; ++c)
+      for (int r = c; r < m; ++r) Lkk(r, c) = packed[packed_at(r, c)];
   }
   Kff = Eigen::SparseMatrix<double>();
   for (int r = 0; r < m; ++r) kept_of[kept_at[r]] = r;
@@ -340,7 +349,11 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
       dtrsm_(&left, &lower, &tr, &nonunit, &n1_, &nl_, &minus_one, Lkk.data(), &m_, X1.data(), &n1_);
     }
   }
-  auto X = [&](int r, Eigen::Index c) { return r < n1 ? X1(r, c) : Lkk(r, n1 + c); };  // (K^-1)_k,load
+  // L_kk is done with: keep X2 alone before the compliance block is allocated (two bodies condense
+  // at once, so their dense blocks set the build's peak memory).
+  const Eigen::MatrixXd X2 = Lkk.bottomRightCorner(nl, nl);
+  Lkk = Eigen::MatrixXd();
+  auto X = [&](int r, Eigen::Index c) { return r < n1 ? X1(r, c) : X2(r - n1, c); };  // (K^-1)_k,load
   const Eigen::Index nld = 2 * static_cast<Eigen::Index>(out.load_nodes.size());
   const Eigen::Index ni = 2 * static_cast<Eigen::Index>(out.interest_nodes.size());
   std::vector<Eigen::Index> column(static_cast<std::size_t>(nld), -1);  // load dof -> column of X
