@@ -81,6 +81,7 @@ void write_elements(std::string& o, const meshing::Mesh& mesh, Plane plane, int 
 }
 
 // ccx's matrix storage (*FREQUENCY) requires a density; it does not enter the stiffness.
+// thickness 0: a 3-D section (a layered deck), no thickness line.
 void write_material(std::string& o, Plane plane, double E, double nu, double thickness, bool density) {
   const PlaneMaterial m = plane_material(plane, E, nu);
   o += "*MATERIAL, NAME=STEEL\n";
@@ -89,7 +90,8 @@ void write_material(std::string& o, Plane plane, double E, double nu, double thi
     o += fmt::format("** plane stress as plane strain: E* = E (1 + 2 nu) / (1 + nu)^2, nu* = nu / (1 + nu) "
                      "of E = {} Pa, nu = {}\n", real(E), real(nu));
   o += "*ELASTIC\n" + real(m.youngs_modulus) + ", " + real(m.poisson_ratio) + "\n";
-  o += "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n" + real(thickness) + "\n";
+  o += "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n";
+  if (thickness > 0) o += real(thickness) + "\n";
 }
 
 }  // namespace
@@ -324,18 +326,8 @@ std::string write_body_deck(const meshing::Mesh& mesh, const BodyDeckSpec& spec)
     o += "*NSET, NSET=WATCH\n";  // the front face's: the back's are the same by symmetry
     write_id_list(o, spec.displacement_nodes);
   }
-  if (layer) {
-    const PlaneMaterial m = plane_material(spec.plane, spec.youngs_modulus, spec.poisson_ratio);
-    o += "*MATERIAL, NAME=STEEL\n";
-    if (spec.store_matrix) o += "*DENSITY\n7.8e3\n";
-    if (spec.plane == Plane::stress)
-      o += fmt::format("** plane stress as plane strain: E* = E (1 + 2 nu) / (1 + nu)^2, nu* = nu / (1 + nu) "
-                       "of E = {} Pa, nu = {}\n", real(spec.youngs_modulus), real(spec.poisson_ratio));
-    o += "*ELASTIC\n" + real(m.youngs_modulus) + ", " + real(m.poisson_ratio) + "\n";
-    o += "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n";
-  } else {
-    write_material(o, spec.plane, spec.youngs_modulus, spec.poisson_ratio, spec.thickness, spec.store_matrix);
-  }
+  write_material(o, spec.plane, spec.youngs_modulus, spec.poisson_ratio, layer ? 0.0 : spec.thickness,
+                 spec.store_matrix);
   // The stored matrix keeps the fixed nodes' rows (the caller clamps them and takes the
   // reactions from them): ccx stores without factorising, so the free body is no problem. With
   // loads as well, a clamped static step comes first (the check of the matrix path, in the same

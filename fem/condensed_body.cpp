@@ -87,16 +87,13 @@ CcxJob body_job(const BodyCondensation& rq, const std::string& name, const std::
 
 // The static step of a body job under `loads` (node -> force [N], zero forces skipped): the
 // loaded nodes are watched, the clamped nodes' reactions printed; the job expects both blocks.
-void add_static_step(const meshing::Mesh& mesh, const BodyCondensation& rq,
-                     const std::map<int, std::array<double, 2>>& loads, BodyDeckSpec& spec, CcxJob& job) {
+void add_static_step(const meshing::Mesh& mesh, const std::map<int, std::array<double, 2>>& loads,
+                     BodyDeckSpec& spec, CcxJob& job) {
   for (const auto& [node, f] : loads) {
     if (f[0] == 0 && f[1] == 0) continue;
     spec.loads.push_back({node, f[0], f[1]});
     spec.displacement_nodes.push_back(node);
   }
-  std::set<int> clamped;
-  for (const auto& cl : rq.clamps)
-    if (auto it = mesh.node_sets.find(cl.set); it != mesh.node_sets.end()) clamped.insert(it->second.begin(), it->second.end());
   job.deck = write_body_deck(mesh, spec);
   job.expected = {{"displacements", "WATCH", 1.0, static_cast<int>(spec.displacement_nodes.size()), 3, true},
                   {"forces", "FIXED", 1.0, 1, 3, true}};
@@ -167,7 +164,7 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   if (rq.check) {
     for (std::size_t j = 0; j < out.load_nodes.size(); j += 16)
       loads[out.load_nodes[j]] = {100 * std::cos(0.7 * static_cast<double>(j)), 100 * std::sin(0.7 * static_cast<double>(j))};
-    add_static_step(mesh, rq, loads, spec, job);
+    add_static_step(mesh, loads, spec, job);
   } else {
     job.deck = write_body_deck(mesh, spec);
   }
@@ -330,7 +327,7 @@ CondensedBody condense_body(const meshing::Mesh& mesh, const BodyCondensation& r
   //    L_kk = [L11 0; L21 L22], X2 = (L22 L22')^-1 (LAPACK dpotri) and X1 = -L11'^-1 L21' X2.
   //    The compliance keeps the interest rows, the support forces are K_cf over the kept columns.
   const auto t_condense = Clock::now();
-  // In place, to hold one dense m x m block at a time: X2 over L22 (lower), X1 apart.
+  // X2 in place over L22, X1 apart; then X2 alone is kept (below).
   Eigen::MatrixXd X1(n1, nl);
   if (nl > 0) {
     int info = 0;
@@ -395,7 +392,7 @@ CcxAgreement ccx_agreement(const meshing::Mesh& mesh, const BodyCondensation& rq
   BodyDeckSpec spec = body_deck(rq, name + ": static solve against the condensed block", false);
   const int layer = layer_offset(mesh, rq, spec);
   CcxJob job = body_job(rq, name, dir, "");
-  add_static_step(mesh, rq, loads, spec, job);
+  add_static_step(mesh, loads, spec, job);
   const CcxRun run = run_ccx(job);
   CcxAgreement a = agreement(run.dat, b, loads, job, layer);
   a.wall_s = run.wall_s;
