@@ -33,6 +33,8 @@ struct BodyRequest {
   const analytic::WearState* worn_geometry = nullptr;
   std::filesystem::path store;       // shared store directory ("" = memory only)
   std::filesystem::path work;        // ccx work directories of a build
+  // Keep a build's decks and matrices (else deleted once the bodies are condensed; logs stay).
+  bool keep_work = false;
 };
 
 // Everything the bodies depend on: gear geometry and material, [mesh] settings and level, plane,
@@ -43,6 +45,9 @@ std::string body_key(const Case& c, const BodyRequest& request);
 // corrupt entry is rebuilt), else built (under a lock on the store entry, so two processes do
 // not build the same one) and published atomically. Thread-safe.
 std::shared_ptr<const CondensedGears> condensed_gears(const Case& c, const BodyRequest& request);
+
+// What is wrong with a store image ("" = its checksum trailer matches its contents).
+std::string body_image_problem(const std::filesystem::path& file);
 
 // One row per gear of what the bodies are (deterministic: key, nodes, elements, dofs, load and
 // interest nodes, ccx's check), and one of what they cost (metadata), as CSV texts.

@@ -16,6 +16,7 @@
 #include "fem/ccx_deck.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/planar.h"
 
 namespace gearval::fem {
 
@@ -307,7 +308,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     std::map<int, Vec> pseudo;  // master vertex -> sum of its edges' outward normals
     for (const auto& [a, b] : master) {
       const Vec A = X(a), B = X(b);
-      const double L = std::hypot(B.x - A.x, B.y - A.y);
+      const double L = planar_length(B.x - A.x, B.y - A.y);
       for (int v : {a, b}) pseudo[v].x += (B.y - A.y) / L, pseudo[v].y -= (B.x - A.x) / L;
     }
     std::set<int> slaves;
@@ -326,13 +327,13 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const double t = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
         const double qx = A.x + t * dx, qy = A.y + t * dy;
         if (no_nearer(S.x - qx, S.y - qy, best)) continue;
-        const double d = std::hypot(S.x - qx, S.y - qy);
+        const double d = planar_length(S.x - qx, S.y - qy);
         if (d >= best) continue;
         best = d;
         Vec n{dy, -dx};  // right of a->b: outward for counter-clockwise elements
         c.at_vertex = t == 0.0 || t == 1.0;
         if (c.at_vertex) n = pseudo[t == 0.0 ? a : b];
-        const double ln = std::hypot(n.x, n.y);
+        const double ln = planar_length(n.x, n.y);
         c.n = {n.x / ln, n.y / ln};
         c.master_a = a, c.master_b = b, c.wa = 1 - t, c.wb = t;
         c.g0 = (S.x - qx) * c.n.x + (S.y - qy) * c.n.y + sep(s) + c.wa * sep(a) + c.wb * sep(b);
@@ -349,7 +350,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     for (const auto& f : mesh.surfaces.at(surface)) {
       const auto [a, b] = edge_of(f);
       const Vec A = X(a), B = X(b);
-      const double L = std::hypot(B.x - A.x, B.y - A.y);
+      const double L = planar_length(B.x - A.x, B.y - A.y);
       const Vec d{(B.x - A.x) / L, (B.y - A.y) / L};
       out[a] = d, in[b] = d;
     }
@@ -391,7 +392,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
     for (const auto& f : mesh.surfaces.at(cp.slave_surface)) {
       const auto [a, b] = edge_of(f);
       const Vec A = pos(a, sb), B = pos(b, sb);
-      const double L = std::hypot(B.x - A.x, B.y - A.y);
+      const double L = planar_length(B.x - A.x, B.y - A.y);
       const Vec tau{(B.x - A.x) / L, (B.y - A.y) / L}, n{tau.y, -tau.x}, nu{-n.x, -n.y};
       // Cuts from the master vertices near the edge only (within 20 edge lengths of its line): a
       // farther master is far from contact, where the rows' inexact quadrature does not matter.
@@ -412,7 +413,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
           std::size_t hit = 0;
           for (std::size_t j = 0; j < mx.size(); ++j) {
             const Vec C = mx[j][0], e{mx[j][1].x - C.x, mx[j][1].y - C.y};
-            const double le = std::hypot(e.x, e.y), den = cross(n, e);
+            const double le = planar_length(e.x, e.y), den = cross(n, e);
             if (!(le > 0) || std::abs(den) < 1e-12 * le) continue;
             // Facing: the master edge's outward normal (e.y, -e.x)/le against the slave's.
             if (-(e.y * n.x - e.x * n.y) / le < facing_cos) continue;
@@ -674,7 +675,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       if (pseudo.empty())
         for (const auto& [a, b] : edges) {
           const Vec A = position(a, mb), B = position(b, mb);
-          const double L = std::hypot(B.x - A.x, B.y - A.y);
+          const double L = planar_length(B.x - A.x, B.y - A.y);
           for (int v : {a, b}) pseudo[v].x += (B.y - A.y) / L, pseudo[v].y -= (B.x - A.x) / L;
         }
       const Vec S = position(c.slave, c.slave_body);
@@ -684,13 +685,13 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const double dx = B.x - A.x, dy = B.y - A.y, L2 = dx * dx + dy * dy;
         const double tt = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
         if (no_nearer(S.x - (A.x + tt * dx), S.y - (A.y + tt * dy), best)) continue;
-        const double d = std::hypot(S.x - (A.x + tt * dx), S.y - (A.y + tt * dy));
+        const double d = planar_length(S.x - (A.x + tt * dx), S.y - (A.y + tt * dy));
         if (d >= best) continue;
         best = d;
         Vec n{dy, -dx};
         c.at_vertex = tt == 0.0 || tt == 1.0;
         if (c.at_vertex) n = pseudo[tt == 0.0 ? a : b];
-        const double ln = std::hypot(n.x, n.y);
+        const double ln = planar_length(n.x, n.y);
         c.n = {n.x / ln, n.y / ln};
         c.master_a = a, c.master_b = b, c.wa = 1 - tt, c.wb = tt;
       }
@@ -701,7 +702,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const Constraint& o = potential[i];
         const Vec P{o.wa * X(o.master_a).x + o.wb * X(o.master_b).x, o.wa * X(o.master_a).y + o.wb * X(o.master_b).y};
         const Vec Q{c.wa * A0.x + c.wb * B0.x, c.wa * A0.y + c.wb * B0.y};
-        shift = std::max(shift, std::hypot(Q.x - P.x, Q.y - P.y));
+        shift = std::max(shift, planar_length(Q.x - P.x, Q.y - P.y));
       }
     }
     if (rq.mortar) {
@@ -712,7 +713,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         Vec q;
         double sum = 0;
         for (const auto& [node, w] : c.terms[1 - c.slave_body]) {
-          const double m = std::hypot(w.x, w.y);
+          const double m = planar_length(w.x, w.y);
           q.x += m * X(node).x, q.y += m * X(node).y, sum += m;
         }
         return Vec{q.x / sum, q.y / sum};
@@ -720,7 +721,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
       for (std::size_t i = 0; i < np; ++i)
         if (in_contact[i] > 0 && potential[i].mortar && updated[i].mortar) {
           const Vec P = centroid(potential[i]), Q = centroid(updated[i]);
-          shift = std::max(shift, std::hypot(Q.x - P.x, Q.y - P.y));
+          shift = std::max(shift, planar_length(Q.x - P.x, Q.y - P.y));
         }
     }
     res.sliding_shift = shift;
@@ -812,12 +813,12 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
         const double tt = std::clamp(((S.x - A.x) * dx + (S.y - A.y) * dy) / L2, 0.0, 1.0);
         const double qx = A.x + tt * dx, qy = A.y + tt * dy;
         if (no_nearer(S.x - qx, S.y - qy, best)) continue;
-        const double d = std::hypot(S.x - qx, S.y - qy);
+        const double d = planar_length(S.x - qx, S.y - qy);
         if (d >= best) continue;
         best = d;
         const double L = std::sqrt(L2);
         gap = ((S.x - qx) * dy - (S.y - qy) * dx) / L + sep(node) + (1 - tt) * sep(a) + tt * sep(b);  // > 0 outside
-        slide = std::hypot(A0.x + tt * (B0.x - A0.x) - Q0.x, A0.y + tt * (B0.y - A0.y) - Q0.y);
+        slide = planar_length(A0.x + tt * (B0.x - A0.x) - Q0.x, A0.y + tt * (B0.y - A0.y) - Q0.y);
       }
       return std::pair{gap, slide};
     };

@@ -80,7 +80,7 @@ struct FemSettings {
   // there at every level (10 -> 100: +0.81 / +0.52 / +0.52 % at L1-L3; 100 -> 1000: +0.04 %).
   double penalty_factor = 100.0;
   int level = 3;          // mesh level of FE solves (overrides mesh.level): chen2021's study
-                          // certifies level 2 (largest GCI 0.733 %), level 3 has 0.554 %
+                          // certifies level 2 (largest GCI 0.710 %), level 3 has 0.430 %
                           // (fem/README.md, "Default level")
   int positions = 24;     // positions per mesh period (sweep default)
   std::vector<double> cycles = {0.0, 2.25e5};  // wear states a campaign solves (Table 2's)

@@ -25,6 +25,7 @@
 #include "fem/body_store.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/planar.h"
 
 namespace gearval::fem {
 
@@ -81,7 +82,7 @@ std::pair<double, double> signed_distance(Point p, Point a, Point b, Point na = 
   const double t = len2 > 0 ? ((p.x - a.x) * dx + (p.y - a.y) * dy) / len2 : 0;
   const double tc = std::clamp(t, 0.0, 1.0);
   const double qx = a.x + tc * dx, qy = a.y + tc * dy;
-  const double dist = std::hypot(p.x - qx, p.y - qy);
+  const double dist = planar_length(p.x - qx, p.y - qy);
   double side = (p.x - a.x) * dy - (p.y - a.y) * dx;  // > 0: right of a->b
   if (t <= 0 && (na.x != 0 || na.y != 0)) side = (p.x - a.x) * na.x + (p.y - a.y) * na.y;
   if (t >= 1 && (nb.x != 0 || nb.y != 0)) side = (p.x - b.x) * nb.x + (p.y - b.y) * nb.y;
@@ -96,7 +97,7 @@ void for_each_edge(const Mesh& m, const std::vector<meshing::Face>& faces, Fn fn
     const auto en = edge_nodes(e.type, f.face);
     const auto& A = m.nodes.at(e.nodes[en.a] - 1);
     const auto& B = m.nodes.at(e.nodes[en.b] - 1);
-    fn(e, en, A, B, std::hypot(B.x - A.x, B.y - A.y));
+    fn(e, en, A, B, planar_length(B.x - A.x, B.y - A.y));
   }
 }
 
@@ -124,7 +125,7 @@ double chord_sagitta(const Mesh& m, const std::vector<meshing::Face>& faces, con
   double s = 0;
   for_each_edge(m, faces, [&](const meshing::Element&, EdgeNodes, const meshing::Node& A, const meshing::Node& B,
                               double L) {
-    if (std::hypot(0.5 * (A.x + B.x) - x[0], 0.5 * (A.y + B.y) - x[1]) < 2 * L && rho > 0)
+    if (planar_length(0.5 * (A.x + B.x) - x[0], 0.5 * (A.y + B.y) - x[1]) < 2 * L && rho > 0)
       s = std::max(s, L * L / (8 * rho));
   });
   return s;
@@ -222,6 +223,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     br.worn_geometry = wear_as_gap ? nullptr : rq.wear;
     br.store = rq.body_store;
     br.work = rq.body_store.empty() ? rq.dir / "bodies" : rq.body_store / "work";
+    br.keep_work = rq.keep_work;
     const auto t_bodies = std::chrono::steady_clock::now();
     bodies = condensed_gears(c, br);
     r.body_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_bodies).count();
@@ -278,7 +280,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
         const auto en = edge_nodes(e.type, f.face);
         const auto& A = mesh.nodes.at(e.nodes[en.a] - 1);
         const auto& B = mesh.nodes.at(e.nodes[en.b] - 1);
-        edge_sum += std::hypot(B.x - A.x, B.y - A.y);
+        edge_sum += planar_length(B.x - A.x, B.y - A.y);
         ++edge_count;
       }
     const std::string pin = contact_surface(mesh, c.fem.contact_extent, "pinion", p.pair, p.pinion_surface);
@@ -357,12 +359,12 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     const double pin_reach = pair.pinion().tip_radius * (1 + 1e-9) + watch;
     for (const auto& e : whl_edges) {
       const Point A = P(e.a), B = P(e.b);
-      const double len = std::hypot(B.x - A.x, B.y - A.y);
-      if (std::hypot(A.x - model.pinion_centre[0], A.y - model.pinion_centre[1]) <= pin_reach + len) whl_near.push_back(e);
+      const double len = planar_length(B.x - A.x, B.y - A.y);
+      if (planar_length(A.x - model.pinion_centre[0], A.y - model.pinion_centre[1]) <= pin_reach + len) whl_near.push_back(e);
     }
     for (int n : pin_boundary) {
       if (drive_nodes.count(n)) continue;
-      if (std::hypot(P(n).x - model.wheel_centre[0], P(n).y - model.wheel_centre[1]) > reach) continue;
+      if (planar_length(P(n).x - model.wheel_centre[0], P(n).y - model.wheel_centre[1]) > reach) continue;
       bool near = false;
       // All wheel boundary edges, drive flanks included: the sign must come from the truly
       // nearest boundary feature (a non-drive edge alone gave false overlaps beside the wheel tip).
@@ -377,7 +379,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
   std::map<int, Point> pseudo_normal;  // wheel boundary vertex -> sum of outward edge normals
   for (const auto& e : whl_edges) {
     const Point A = P(e.a), B = P(e.b);
-    const double L = std::hypot(B.x - A.x, B.y - A.y);
+    const double L = planar_length(B.x - A.x, B.y - A.y);
     for (int v : {e.a, e.b}) {
       pseudo_normal[v].x += (B.y - A.y) / L;
       pseudo_normal[v].y -= (B.x - A.x) / L;
@@ -715,7 +717,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
         const auto& e = mesh.elements.at(f.element - 1);
         const auto en = edge_nodes(e.type, f.face);
         const Point A = P(e.nodes[en.a]), B = P(e.nodes[en.b]);
-        edge_len[f.element] += std::hypot(B.x - A.x, B.y - A.y);
+        edge_len[f.element] += planar_length(B.x - A.x, B.y - A.y);
       }
     for (const auto& [el, a] : acc) {
       auto it = slave_element_pair.find(el);
@@ -901,13 +903,29 @@ double expected_peak_memory_mb(int level, ContactSolver solver) {
 }
 
 double expected_body_memory_mb(int level) {
-  static const std::array<double, 4> measured = {700, 1160, 2150, 4370};  // levels 2-5
+  static const std::array<double, 4> measured = {760, 1220, 2340, 4700};  // levels 2-5
   if (level <= 2) return measured.front();
   if (level <= 5) return measured[static_cast<std::size_t>(level - 2)];
   return measured.back() * std::pow(2.0, level - 5);
 }
 
-double expected_position_memory_mb(int level) { return 400 * std::pow(1.9, level - 3); }
+double expected_position_memory_mb(int level) { return 480 * std::pow(1.9, level - 3); }
+
+namespace {
+// chen2021 level 3: the bodies' store image 141 MB; the two ccx runs' decks, .dof and .sti
+// 214 MB at their peak (the .sti is read as a stream and deleted), of which the decks 13 MB.
+constexpr double body_image3_mb = 150, matrix_scratch3_mb = 220, decks3_mb = 14;
+double per_level(double at3, int level) { return at3 * std::pow(2.0, level - 3); }
+}  // namespace
+
+DiskEstimate expected_body_disk(int level) {
+  return {per_level(body_image3_mb, level), per_level(matrix_scratch3_mb, level)};
+}
+
+DiskEstimate expected_position_disk(int level, bool placed) {
+  if (placed) return {0.1, 0.0};
+  return {per_level(decks3_mb, level), per_level(matrix_scratch3_mb, level)};
+}
 
 std::vector<std::size_t> hardest_first(const analytic::GearPair& pair, const std::vector<double>& thetas) {
   std::vector<std::size_t> order(thetas.size());

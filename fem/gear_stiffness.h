@@ -53,6 +53,7 @@ struct PositionRequest {
   // Store of condensed gear bodies shared by the solves of a run (fem/body_store.h); "" = this
   // process's memory only.
   std::filesystem::path body_store;
+  bool keep_work = false;  // keep the bodies' ccx decks and matrices (BodyRequest::keep_work)
 };
 
 struct PairResult {
@@ -133,11 +134,21 @@ double first_increment(const Case& c, const analytic::GearPair& pair, double the
 // pair needs more.
 double expected_peak_memory_mb(int level, ContactSolver solver);
 // With fem.mesh_per_position = false: building both gear bodies (both ccx runs and gearval's own
-// work at once: the sum of their peaks in chen2021's shipped bodies_timing.csv, 700 / 1160 / 2150
-// / 4370 MB at levels 2-5, level 2's below, times 2 per level beyond), and one position's solve
-// with the bodies stored (400 MB at level 3, times 1.9 per level) [MB].
+// work at once: the sum of their peaks in chen2021's shipped bodies_timing.csv, 760 / 1220 / 2340
+// / 4700 MB at levels 2-5, level 2's below, times 2 per level beyond), and one position's solve
+// with the bodies stored (480 MB at level 3, times 1.9 per level: the study's one process holds
+// every level's bodies, 1706 MB with level 5's) [MB].
 double expected_body_memory_mb(int level);
 double expected_position_memory_mb(int level);
+
+// Disk a job needs [MB]: what it keeps (a body: its store image; a position: its cache entry,
+// with the ccx decks of a per-position mesh) and its scratch while running (both gears' decks and
+// ASCII stiffness matrices), from chen2021's level-3 bodies, times 2 per level.
+struct DiskEstimate {
+  double kept_mb = 0, scratch_mb = 0;
+};
+DiskEstimate expected_body_disk(int level);
+DiskEstimate expected_position_disk(int level, bool placed);
 
 // Indices of `thetas` nearest a zone switch first (stable): solves beside a switch (tip-corner
 // contact, cut-backs) take up to 5x longer, and one started last leaves a core idle.

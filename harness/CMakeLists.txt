@@ -5,14 +5,14 @@ target_link_libraries(gearval_case
   PUBLIC gearval::analytic gearval::util
   PRIVATE tomlplusplus::tomlplusplus gearval_warnings)
 
-add_library(gearval_campaign campaign.cpp job_cache.cpp)
+add_library(gearval_campaign campaign.cpp job_cache.cpp cache_admin.cpp)
 add_library(gearval::campaign ALIAS gearval_campaign)
 target_link_libraries(gearval_campaign
   PUBLIC gearval::case gearval::util
   PRIVATE gearval::fem nlohmann_json::nlohmann_json gearval_warnings)
 target_compile_definitions(gearval_campaign PRIVATE GEARVAL_MODEL_VERSION="${GEARVAL_MODEL_VERSION}")
 
-add_executable(gearval main.cpp cmd_analytic.cpp cmd_campaign.cpp cmd_wear.cpp)
+add_executable(gearval main.cpp cmd_analytic.cpp cmd_campaign.cpp cmd_cache.cpp cmd_wear.cpp)
 target_link_libraries(gearval PRIVATE gearval::case gearval::analytic gearval::campaign CLI11::CLI11 gearval_warnings)
 target_compile_definitions(gearval PRIVATE
   GEARVAL_VERSION="${PROJECT_VERSION}" GEARVAL_MODEL_VERSION="${GEARVAL_MODEL_VERSION}")

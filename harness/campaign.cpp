@@ -1,6 +1,7 @@
 #include "harness/campaign.h"
 
 #include <fmt/format.h>
+#include <sys/statvfs.h>
 #include <sys/sysinfo.h>
 #include <unistd.h>
 
@@ -97,14 +98,24 @@ Plan plan_campaign(const CampaignOptions& o) {
         b.key = sha256_hex(fmt::format("bodies\nlevel={}\ncycles={}\n", l, number_arg(cycles)) + base);
         b.args = {"fem-bodies", case_path.string(), "--level", std::to_string(l), "--cycles", number_arg(cycles),
                   "--body-store", store.string(), "--out", "{out}"};
+        if (o.keep_work) b.args.push_back("--keep-work");
         b.outputs = {"bodies.csv", "bodies_timing.csv"};
         b.memory_mb = fem::expected_body_memory_mb(l);
+        const fem::DiskEstimate disk = fem::expected_body_disk(l);
+        b.disk_mb = disk.kept_mb + (o.keep_work ? disk.scratch_mb : 0);
+        b.scratch_mb = disk.scratch_mb;
         plan.jobs.push_back(b);
       }
     }
     auto with_store = [&](std::vector<std::string> args) {
       if (placed) args.insert(args.end(), {"--body-store", store.string()});
+      if (o.keep_work) args.push_back("--keep-work");
       return args;
+    };
+    auto set_disk = [&](Job& j, int l, int solves) {
+      const fem::DiskEstimate disk = fem::expected_position_disk(l, placed);
+      j.disk_mb = solves * (disk.kept_mb + (o.keep_work ? disk.scratch_mb : 0));
+      j.scratch_mb = disk.scratch_mb;
     };
     if (o.convergence) {  // the GCI study that puts the FE uncertainty beside every figure
       Job conv;
@@ -128,6 +139,8 @@ Plan plan_campaign(const CampaignOptions& o) {
       const int finest = *std::max_element(levels.begin(), levels.end());
       conv.memory_mb = placed ? fem::expected_position_memory_mb(finest)
                               : study_jobs * fem::expected_peak_memory_mb(finest, c.fem.contact_solver);
+      set_disk(conv, finest, static_cast<int>(levels.size() * fem::study_sentinels(pair).size()));
+      conv.scratch_mb *= study_jobs;
       plan.jobs.push_back(conv);
     }
     const int n = o.positions ? *o.positions : c.fem.positions;
@@ -150,6 +163,7 @@ Plan plan_campaign(const CampaignOptions& o) {
         j.memory_mb = placed ? fem::expected_position_memory_mb(level)
                              : fem::expected_peak_memory_mb(level, c.fem.contact_solver);
         j.result_exit_codes = {0, 1};  // 1: solved, a sanity check failed (named in `checks`)
+        set_disk(j, level, 1);
         plan.jobs.push_back(j);
       }
     }
@@ -212,7 +226,7 @@ double physical_memory_mb() {
 // Decides cached / previously failed before anything runs.
 std::optional<JobOutcome> known_outcome(const JobCache& cache, const Job& job, bool retry_failed) {
   std::string why;
-  if (cache.valid(job, &why)) return JobOutcome{JobStatus::cached, "", {}, 0};
+  if (cache.valid(job, &why)) return JobOutcome{JobStatus::cached, "", {}, 0, {}};
   if (!why.empty())
     std::cerr << fmt::format("campaign: cache entry of {} corrupted ({}): recomputing\n", job.label, why);
   if (auto f = cache.failure(job); f && !retry_failed) {
@@ -300,7 +314,7 @@ std::vector<JobOutcome> run_slurm(const JobCache& cache, const std::vector<Job>&
                      {"memory_mb", j.memory_mb}, {"result_exit_codes", j.result_exit_codes}});
   }
   json doc = {{"root", fs::absolute(o.out).string()}, {"gearval", self_executable().string()},
-              {"tasks", tasks}};
+              {"keep_work", o.keep_work}, {"tasks", tasks}};
   write_file_atomic(dir / "tasks.json", doc.dump(2) + "\n");
   const std::string script = fmt::format(
       "#!/bin/bash\n"
@@ -325,7 +339,7 @@ std::vector<JobOutcome> run_slurm(const JobCache& cache, const std::vector<Job>&
   for (std::size_t i : pending) {
     std::string why;
     if (cache.valid(jobs[i], &why)) {
-      outcomes[i] = {JobStatus::done, "", {}, 0};
+      outcomes[i] = {JobStatus::done, "", {}, 0, {}};
     } else if (auto f = cache.failure(jobs[i])) {
       outcomes[i] = *f;
     } else {
@@ -353,8 +367,14 @@ void assemble_case(const JobCache& cache, const Plan& plan, const std::vector<Jo
     const Job& j = plan.jobs[i];
     if (j.case_name != name) continue;
     if (outcomes[i].status == JobStatus::failed) {
-      json record = {{"label", j.label}, {"kind", j.kind}, {"cycles", j.cycles}, {"args", j.args},
-                     {"reason", outcomes[i].reason}, {"log", outcomes[i].log.string()}};
+      // Paths relative to the campaign directory, so the record does not depend on where it ran.
+      const std::string root = cache.root().string() + "/";
+      std::string reason = outcomes[i].reason;
+      for (auto p = reason.find(root); p != std::string::npos; p = reason.find(root, p)) reason.erase(p, root.size());
+      auto relative = [&](const fs::path& p) { return p.empty() ? std::string() : fs::relative(p, cache.root()).generic_string(); };
+      json record = {{"label", j.label},   {"kind", j.kind}, {"cycles", j.cycles},
+                     {"reason", reason},   {"log", relative(outcomes[i].log)},
+                     {"kept", relative(outcomes[i].kept)}};
       if (j.kind == "convergence") {
         // A study with failed solves still writes the solves that converged and their analysis
         // (gearval fem --convergence exits 3 after writing): keep them beside the failure record.
@@ -492,6 +512,62 @@ std::string mesh_verdict(const std::string& name, const fs::path& dir, int sweep
                      study_failed ? " (study incomplete: solves failed, see failed_jobs.json)" : "");
 }
 
+// The store images a finished body job published (the key column of its bodies.csv).
+std::vector<fs::path> body_images(const JobCache& cache, const Job& job) {
+  std::vector<fs::path> out;
+  const fs::path csv = cache.entry(job) / "bodies.csv";
+  if (job.kind != "bodies" || !fs::exists(csv)) return out;
+  const CsvData d = parse_csv(read_file(csv), csv.string());
+  std::set<std::string> keys;
+  for (std::size_t r = 0; r < d.rows.size(); ++r) keys.insert(d.rows[r][d.column("key")]);
+  for (const auto& k : keys) out.push_back(cache.root() / "bodies" / (k + ".bin"));
+  return out;
+}
+
+// Whether any solve (stage 1) of `name` still has to run: only then are its bodies needed.
+bool solves_pending(const JobCache& cache, const Plan& plan, const std::string& name, bool retry_failed) {
+  for (const Job& j : plan.jobs)
+    if (j.case_name == name && j.stage == 1 &&
+        (!fs::exists(cache.entry(j)) || !JobCache::problem(cache.entry(j), j.key, j.outputs).empty()) &&
+        (retry_failed || !cache.failure(j)))
+      return true;
+  return false;
+}
+
+double free_space_mb(const fs::path& dir) {
+  struct statvfs s {};
+  if (::statvfs(dir.c_str(), &s) != 0) return std::numeric_limits<double>::infinity();
+  return static_cast<double>(s.f_bavail) * static_cast<double>(s.f_frsize) / (1024.0 * 1024.0);
+}
+
+// Each case's current jobs (DIR/cases/<case>.jobs.json): what `gearval cache gc` keeps.
+void record_jobs(const Plan& plan, const fs::path& out) {
+  for (const auto& name : plan.case_names) {
+    json jobs = json::array();
+    for (const Job& j : plan.jobs)
+      if (j.case_name == name) jobs.push_back({{"key", j.key}, {"kind", j.kind}, {"label", j.label}});
+    write_file_atomic(out / "cases" / (name + ".jobs.json"), json{{"case", name}, {"jobs", jobs}}.dump(1) + "\n");
+  }
+}
+
+}  // namespace
+
+double disk_needed_mb(const Plan& plan, const JobCache& cache, const CampaignOptions& o) {
+  double kept = 0, scratch = 0;
+  int to_run = 0;
+  for (const Job& j : plan.jobs) {
+    if (fs::exists(cache.entry(j) / "manifest.json")) continue;
+    kept += j.disk_mb;
+    scratch = std::max(scratch, j.scratch_mb);
+    ++to_run;
+  }
+  return kept + scratch * std::min(std::max(1, o.jobs), std::max(1, to_run));
+}
+
+namespace {
+
+int run_campaign_plan(const CampaignOptions& o, const Plan& plan);
+
 }  // namespace
 
 int run_campaign(const CampaignOptions& o) {
@@ -504,7 +580,52 @@ int run_campaign(const CampaignOptions& o) {
     std::cout << fmt::format("{} jobs for {} case(s)\n", plan.jobs.size(), plan.case_names.size());
     return 0;
   }
-  const JobCache cache(o.out);
+  return run_campaign_plan(o, plan);
+}
+
+namespace {
+
+// The condensed bodies are the bulk of a campaign (71 MB at level 2 to 552 MB at level 5 for
+// chen2021): once every solve of a case has its result they are deleted (a later solve of the
+// case rebuilds them first).
+void delete_bodies(const JobCache& cache, const Plan& plan, const std::vector<JobOutcome>& outcomes) {
+  std::uintmax_t bytes = 0;
+  for (std::size_t i = 0; i < plan.jobs.size(); ++i) {
+    const Job& b = plan.jobs[i];
+    if (b.kind != "bodies" || outcomes[i].status == JobStatus::failed) continue;
+    bool solved = true;
+    for (std::size_t k = 0; k < plan.jobs.size(); ++k)
+      if (plan.jobs[k].case_name == b.case_name && plan.jobs[k].stage == 1 && outcomes[k].status == JobStatus::failed)
+        solved = false;
+    if (!solved) continue;
+    for (const auto& image : body_images(cache, b)) {
+      std::error_code ec;
+      const auto size = fs::file_size(image, ec);
+      if (!ec && fs::remove(image, ec)) bytes += size;
+    }
+  }
+  if (bytes > 0)
+    std::cerr << fmt::format("campaign: deleted the condensed gear bodies ({:.0f} MB; --keep-work keeps them for "
+                             "further positions)\n", static_cast<double>(bytes) / (1024.0 * 1024.0));
+}
+
+int run_campaign_plan(const CampaignOptions& o, const Plan& plan) {
+  const JobCache cache(o.out, o.keep_work);
+  record_jobs(plan, o.out);
+  // Bodies deleted after an earlier run are rebuilt only if a solve of their case has to run.
+  for (const Job& j : plan.jobs) {
+    if (j.kind != "bodies" || !solves_pending(cache, plan, j.case_name, o.retry_failed)) continue;
+    for (const auto& image : body_images(cache, j))
+      if (!fs::exists(image)) {
+        std::cerr << fmt::format("campaign: {}: the store image was deleted after an earlier run: rebuilding\n", j.label);
+        fs::remove_all(cache.entry(j));
+        break;
+      }
+  }
+  const double need = disk_needed_mb(plan, cache, o), free = o.free_space_mb ? *o.free_space_mb : free_space_mb(o.out);
+  if (need > free)
+    throw InputError(fmt::format("campaign: the jobs to run need about {:.0f} MB on the file system of {}, which has "
+                                 "{:.0f} MB free: free some space there or choose another --out", need, o.out.string(), free));
   // Stage by stage (Job::stage): the solves start once the bodies they reuse are stored. A failed
   // body job does not stop stage 1: its solves build the bodies themselves, and fail with the cause.
   std::vector<JobOutcome> outcomes(plan.jobs.size());
@@ -517,6 +638,7 @@ int run_campaign(const CampaignOptions& o) {
     const auto done = o.executor == "slurm" ? run_slurm(cache, jobs, o) : run_local(cache, jobs, o);
     for (std::size_t k = 0; k < at.size(); ++k) outcomes[at[k]] = done[k];
   }
+  if (!o.keep_work) delete_bodies(cache, plan, outcomes);
   int exit_code = 0;
   std::vector<std::string> rows;
   for (const auto& name : plan.case_names) {
@@ -549,6 +671,8 @@ int run_campaign(const CampaignOptions& o) {
   return exit_code;
 }
 
+}  // namespace
+
 int run_slurm_task(const fs::path& tasks_file, int index) {
   const json doc = json::parse(read_file(tasks_file));
   const auto& t = doc.at("tasks").at(static_cast<std::size_t>(index));
@@ -562,7 +686,7 @@ int run_slurm_task(const fs::path& tasks_file, int index) {
   j.outputs = t.at("outputs").get<std::vector<std::string>>();
   j.timeout_s = t.at("timeout_s");
   j.result_exit_codes = t.at("result_exit_codes").get<std::vector<int>>();
-  const JobCache cache(doc.at("root").get<std::string>());
+  const JobCache cache(doc.at("root").get<std::string>(), doc.value("keep_work", false));
   const JobOutcome o = cache.execute(j, doc.at("gearval").get<std::string>());
   std::cerr << fmt::format("task {} {}: {}\n", index, j.label,
                            o.status == JobStatus::failed ? "FAILED " + o.reason : "done");

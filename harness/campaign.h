@@ -24,6 +24,10 @@ struct CampaignOptions {
   std::optional<std::vector<double>> cycles;  // wear states (default: the case's output cycles)
   bool convergence = true;         // include the FE convergence (GCI) study of each case
   bool progress_bar = true;        // only drawn on a terminal
+  // Keep the bulk intermediates (ccx decks and matrices, the condensed bodies' store images) that
+  // a finished campaign otherwise deletes.
+  bool keep_work = false;
+  std::optional<double> free_space_mb;  // the output file system's free space (default: measured)
 };
 
 struct Plan {
@@ -36,6 +40,10 @@ struct Plan {
 std::string tool_versions();
 
 Plan plan_campaign(const CampaignOptions& options);
+
+// Disk space the jobs still to run need [MB]: what they leave, plus the largest job's scratch
+// times the jobs that run at once.
+double disk_needed_mb(const Plan& plan, const JobCache& cache, const CampaignOptions& options);
 
 // Runs the plan; returns the process exit code (0 ok, 1 gate failed, 3 a job failed).
 int run_campaign(const CampaignOptions& options);

@@ -341,7 +341,7 @@ std::vector<CaseKey> build_schema() {
                      "contact penalty K = factor E / h_flank (h_flank the mean involute edge)", "", 1, 0,
                      1e6, [](Case& c, double v) { c.fem.penalty_factor = v; }));
     s.push_back(integer("fem.level", 3, "mesh level of FE solves: chen2021's study certifies level 2 (largest "
-                        "GCI 0.733 %); level 3 has 0.554 %, a margin under the 1 % limit (fem/README.md, "
+                        "GCI 0.710 %); level 3 has 0.430 %, a margin under the 1 % limit (fem/README.md, "
                         "\"Default level\")", 0, 10,
                         [](Case& c, long long v) { c.fem.level = static_cast<int>(v); }));
     s.back().min_exclusive = false;

@@ -28,12 +28,19 @@ void add_campaign_commands(CLI::App& app) {
   c->add_option("--theta", theta, "explicit FE positions [rad], comma separated (override --positions)")
       ->delimiter(',');
   c->add_option("--cycles", cycles, "wear states (pinion revolutions), comma separated")->delimiter(',');
+  c->add_flag("--keep-work", o.keep_work,
+              "keep the bulk intermediates (ccx decks and matrices, the condensed bodies) a finished campaign deletes");
+  static double free_space = -1;
+  c->add_option("--free-space-MB", free_space,
+                "free space of the output file system to plan with (default: measured; for quotas that statvfs does not see)")
+      ->check(CLI::NonNegativeNumber);
   c->callback([] {
     for (const auto& s : cases) o.cases.emplace_back(s);
     if (level >= 0) o.level = level;
     if (positions > 0) o.positions = positions;
     if (!cycles.empty()) o.cycles = cycles;
     if (!theta.empty()) o.theta = theta;
+    if (free_space >= 0) o.free_space_mb = free_space;
     const int rc = campaign::run_campaign(o);
     if (rc != 0) throw CommandExit{rc};
   });

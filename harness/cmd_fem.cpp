@@ -59,6 +59,7 @@ struct FemOptions {
   double penalty_factor = 0;
   std::string contact_solver;  // "" = the case's fem.contact_solver
   std::string body_store;      // shared store of condensed gear bodies ("" = memory only)
+  bool keep_work = false;      // keep the bodies' ccx decks and matrices
   std::string mesh_per_position, wear_representation;  // "" = the case's
 };
 
@@ -80,7 +81,7 @@ struct Outcome {
 // Solves the tasks `jobs` at a time, starting them in `order` (default: as given); the outcomes
 // keep the task order.
 std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, const fs::path& work, int jobs,
-                               const fs::path& body_store, std::vector<std::size_t> order = {}) {
+                               const FemOptions& fo, std::vector<std::size_t> order = {}) {
   if (order.empty()) {
     order.resize(tasks.size());
     std::iota(order.begin(), order.end(), std::size_t{0});
@@ -102,7 +103,8 @@ std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, co
       rq.wear = t.wear;
       rq.level = t.level;
       rq.ccx_recheck = i % static_cast<std::size_t>(std::max(1, c.fem.condensed_recheck_every)) == 0;
-      rq.body_store = body_store;
+      rq.body_store = fo.body_store;
+      rq.keep_work = fo.keep_work;
       try {
         o.result = fem::solve_position(c, rq);
         o.ok = true;
@@ -389,7 +391,7 @@ void convergence(const Case& c, const FemOptions& o, const std::vector<int>& lev
     }
   // Largest levels first: the slowest jobs start early, so the pool drains evenly.
   std::stable_sort(tasks.begin(), tasks.end(), [](const Task& a, const Task& b) { return a.level > b.level; });
-  const auto res = run_tasks(c, tasks, out / "work", o.jobs, o.body_store);
+  const auto res = run_tasks(c, tasks, out / "work", o.jobs, o);
 
   std::vector<StudySolve> solves;
   bool failed = false;
@@ -494,7 +496,7 @@ void run_fem(const FemOptions& o) {
     }
   std::vector<double> task_thetas;
   for (const Task& t : tasks) task_thetas.push_back(t.theta);
-  const auto res = run_tasks(c, tasks, out / "work", o.jobs, o.body_store, fem::hardest_first(pair, task_thetas));
+  const auto res = run_tasks(c, tasks, out / "work", o.jobs, o, fem::hardest_first(pair, task_thetas));
   write_file_atomic(out / "tvms_fem.csv", tvms_csv(res));
   write_file_atomic(out / "tvms_fem_timing.csv", timing_csv(res));
   const int rc = verdict(res);
@@ -505,6 +507,7 @@ struct BodiesOptions {
   std::string case_file, out, body_store, wear_representation;
   int level = -1;
   double cycles = 0;
+  bool keep_work = false;
 };
 
 // gearval fem-bodies: the gear bodies one case's positions share, built into the store once.
@@ -527,6 +530,7 @@ void run_fem_bodies(const BodiesOptions& o) {
   br.worn_geometry = worn ? &state : nullptr;
   br.store = o.body_store;
   br.work = o.body_store.empty() ? out / "work" : fs::path(o.body_store) / "work";
+  br.keep_work = o.keep_work;
   const auto bodies = fem::condensed_gears(c, br);
   write_file_atomic(out / "bodies.csv", fem::bodies_csv(*bodies));
   write_file_atomic(out / "bodies_timing.csv", fem::bodies_timing_csv(*bodies));
@@ -551,6 +555,7 @@ void add_fem_commands(CLI::App& app) {
                                           "fem.wear_representation = geometry, else the healthy bodies (default 0)");
     cmd->add_option("--wear-representation", b.wear_representation, "override fem.wear_representation")
         ->check(CLI::IsMember({"gap", "geometry"}));
+    cmd->add_flag("--keep-work", b.keep_work, "keep the bodies' ccx decks and .dof files (deleted once condensed; the .sti is always)");
     cmd->callback([] { run_fem_bodies(b); });
   }
   auto* cmd = app.add_subcommand("fem", "CalculiX reference TVMS (healthy and worn), or its mesh convergence study");
@@ -581,6 +586,7 @@ void add_fem_commands(CLI::App& app) {
       ->check(CLI::IsMember({"gap", "geometry"}));
   cmd->add_option("--penalty-factor", o.penalty_factor, "override fem.penalty_factor (K = factor E / h)")
       ->check(CLI::PositiveNumber);
+  cmd->add_flag("--keep-work", o.keep_work, "keep the gear bodies' ccx decks and .dof files (deleted once condensed; the .sti is always)");
   cmd->callback([] { run_fem(o); });
 }
 

@@ -13,6 +13,7 @@ struct CommandExit {
 void add_analytic_commands(CLI::App& app);  // check, tvms, schema (cmd_analytic.cpp)
 void add_wear_commands(CLI::App& app);      // wear (cmd_wear.cpp)
 void add_campaign_commands(CLI::App& app);  // campaign, campaign-task (cmd_campaign.cpp)
+void add_cache_commands(CLI::App& app);     // cache du | gc | verify (cmd_cache.cpp)
 void add_report_commands(CLI::App& app);    // compare, report, gate (cmd_report.cpp)
 void add_fem_commands(CLI::App& app);       // fem (cmd_fem.cpp)
 void add_mesh_commands(CLI::App& app);      // mesh (cmd_mesh.cpp)

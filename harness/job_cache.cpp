@@ -10,39 +10,41 @@
 #include "util/atomic_file.h"
 #include "util/hash.h"
 #include "util/subprocess.h"
+#include "util/work_files.h"
 
 namespace gearval::campaign {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-JobCache::JobCache(fs::path root) : root_(std::move(root)) {
+JobCache::JobCache(fs::path root, bool keep_work) : root_(std::move(root)), keep_work_(keep_work) {
   for (const char* d : {"cache", "work", "logs"}) fs::create_directories(root_ / d);
 }
 
 fs::path JobCache::entry(const Job& job) const { return root_ / "cache" / job.key; }
 
+std::string JobCache::problem(const fs::path& dir, const std::string& key, const std::vector<std::string>& outputs) {
+  try {
+    const json manifest = json::parse(read_file(dir / "manifest.json"));
+    if (manifest.at("key").get<std::string>() != key) return "manifest key mismatch";
+    for (const auto& [name, sum] : manifest.at("files").items()) {
+      if (!fs::exists(dir / name)) return fmt::format("{} missing", name);
+      if (sha256_file(dir / name) != sum.get<std::string>()) return fmt::format("{} checksum mismatch", name);
+    }
+    for (const auto& out : outputs)
+      if (!manifest.at("files").contains(out)) return fmt::format("{} not in manifest", out);
+  } catch (const std::exception& e) {
+    return fmt::format("unreadable manifest ({})", e.what());
+  }
+  return "";
+}
+
 bool JobCache::valid(const Job& job, std::string* why) const {
   const fs::path dir = entry(job);
   if (!fs::exists(dir)) return false;
-  std::string problem;
-  try {
-    const json manifest = json::parse(read_file(dir / "manifest.json"));
-    if (manifest.at("key").get<std::string>() != job.key) problem = "manifest key mismatch";
-    for (const auto& [name, sum] : manifest.at("files").items()) {
-      if (!problem.empty()) break;
-      if (!fs::exists(dir / name)) problem = fmt::format("{} missing", name);
-      else if (sha256_file(dir / name) != sum.get<std::string>())
-        problem = fmt::format("{} checksum mismatch", name);
-    }
-    for (const auto& out : job.outputs)
-      if (problem.empty() && !manifest.at("files").contains(out))
-        problem = fmt::format("{} not in manifest", out);
-  } catch (const std::exception& e) {
-    problem = fmt::format("unreadable manifest ({})", e.what());
-  }
-  if (problem.empty()) return true;
-  if (why) *why = problem;
+  const std::string p = problem(dir, job.key, job.outputs);
+  if (p.empty()) return true;
+  if (why) *why = p;
   fs::remove_all(dir);
   return false;
 }
@@ -57,7 +59,8 @@ std::optional<JobOutcome> JobCache::failure(const Job& job) const {
     JobOutcome o;
     o.status = JobStatus::failed;
     o.reason = j.at("reason").get<std::string>();
-    o.log = j.at("log").get<std::string>();
+    o.log = root_ / j.at("log").get<std::string>();
+    o.kept = root_ / j.value("kept", std::string());
     return o;
   } catch (const std::exception&) {
     return std::nullopt;  // an unreadable failure record just means "not known to have failed"
@@ -112,18 +115,27 @@ JobOutcome JobCache::execute(const Job& job, const fs::path& gearval) const {
     for (auto pos = reason.find(work.string()); pos != std::string::npos;
          pos = reason.find(work.string(), pos + kept.string().size()))
       reason.replace(pos, work.string().size(), kept.string());
-    json j = {{"key", job.key}, {"label", job.label}, {"reason", reason}, {"log", log.string()}};
+    // The record names its files relative to the campaign directory (it moves with it).
+    json j = {{"key", job.key},
+              {"label", job.label},
+              {"reason", reason},
+              {"log", fs::relative(log, root_).generic_string()},
+              {"kept", fs::relative(kept, root_).generic_string()}};
     write_file_atomic(failed_record, j.dump(2) + "\n");
     outcome.status = JobStatus::failed;
     outcome.reason = reason;
     outcome.log = log;
+    outcome.kept = kept;
     return outcome;
   }
+  const Removed removed = keep_work_ ? Removed{} : remove_bulk_intermediates(work, false);
   json files = json::object();
   for (const auto& e : fs::recursive_directory_iterator(work))
     if (e.is_regular_file() && e.path().filename() != "manifest.json")
       files[fs::relative(e.path(), work).string()] = sha256_file(e.path());
-  json manifest = {{"key", job.key}, {"label", job.label}, {"files", files}};
+  json manifest = {{"key", job.key},   {"label", job.label},           {"kind", job.kind},
+                   {"case", job.case_name}, {"files", files}, {"removed", removed.files},
+                   {"removed_bytes", removed.bytes}};
   write_file_atomic(work / "manifest.json", manifest.dump(2) + "\n");
   const fs::path dest = entry(job);
   fs::remove_all(dest);

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   gearval::cli::add_analytic_commands(app);
   gearval::cli::add_wear_commands(app);
   gearval::cli::add_campaign_commands(app);
+  gearval::cli::add_cache_commands(app);
   gearval::cli::add_report_commands(app);
   gearval::cli::add_fem_commands(app);
   gearval::cli::add_mesh_commands(app);

@@ -63,6 +63,30 @@ std::function<Point2(double)> worn_root_curve(std::function<Point2(double)> root
   };
 }
 
+// Adds samples of c.exact between c's samples until every chord's midpoint lies within tol of
+// the curve: the mesh's boundary nodes are moved onto the exact curve, and a spline through too
+// few samples of a worn root's taper (a dip of some um over 0.1 mm) put them past their
+// neighbours at the corner size (inverted elements).
+void resolve_samples(OutlineCurve& c, double tol) {
+  std::vector<double> params{c.params.front()};
+  std::vector<Point2> points{c.points.front()};
+  const std::function<void(double, const Point2&, double, const Point2&, int)> add =
+      [&](double pa, const Point2& a, double pb, const Point2& b, int depth) {
+        const double pm = 0.5 * (pa + pb);
+        const Point2 m = c.exact(pm);
+        if (depth < 12 && std::hypot(m[0] - 0.5 * (a[0] + b[0]), m[1] - 0.5 * (a[1] + b[1])) > tol) {
+          add(pa, a, pm, m, depth + 1);
+          add(pm, m, pb, b, depth + 1);
+          return;
+        }
+        params.push_back(pb);
+        points.push_back(b);
+      };
+  for (std::size_t i = 0; i + 1 < c.points.size(); ++i) add(c.params[i], c.points[i], c.params[i + 1], c.points[i + 1], 0);
+  c.params = std::move(params);
+  c.points = std::move(points);
+}
+
 }  // namespace
 
 // Splits a root curve where it crosses `radius` about `centre`: the piece outside (towards the
@@ -532,6 +556,7 @@ GearOutline build_outline(const OutlineSpec& spec) {
         c.params.push_back(seg.param[i]);
         c.points.push_back(worn_root ? c.exact(seg.param[i]) : glob(seg.points[i]));
       }
+      if (worn_root) resolve_samples(c, 10e-9);
       if (first && surfaced && spec.corner_root_radius > 0) split_at_radius(c, C, spec.corner_root_radius, out.curves);
       out.curves.push_back(std::move(c));
     }

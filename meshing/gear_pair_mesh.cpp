@@ -32,6 +32,11 @@ constexpr double h_contact0 = 0.4 / 4.5, h_fine0 = 0.6 / 4.5, h_far0 = 3.0 / 4.5
 constexpr double contact_dist_min = 0.25, contact_dist_max = 1.5, fine_dist_max = 2.0;
 constexpr double corner_dist = 0.25;  // tip-corner size grows to h_fine over this
 constexpr double corner_trace_below = 0.1;  // flank below the lowest contact point at the corner size
+// Past the kinematic path the other gear's tip corner recedes from this flank while it climbs it;
+// it bears there as long as the load's approach closes the separation. The approach is w/c',
+// ~45 um at 640 N/mm (ISO 6336-1's c' ~ 14 N/(mm um)), so the flank whose unloaded separation
+// from the corner stays below this gap (loads up to ~800 N/mm) is meshed at the corner size.
+constexpr double corner_trace_gap = 60e-6;  // [m]
 constexpr double wear_taper_length = 0.1e-3;  // [m] of flank below/above the wear table
 
 ElementType element_type_of(int gmsh_type) {
@@ -396,7 +401,12 @@ MeshQuality mesh_quality(const Mesh& m) {
   for (const Element& e : m.elements) {
     const int nc = corners(e.type);
     (nc == 3 ? q.tri : q.quad)++;
-    q.min_signed_area = std::min(q.min_signed_area, signed_area(m, e));
+    if (const double a = signed_area(m, e); a < q.min_signed_area) {
+      q.min_signed_area = a;
+      q.min_area_at = {0, 0};
+      for (int k = 0; k < nc; ++k)
+        for (int i = 0; i < 2; ++i) q.min_area_at[i] += (i ? m.nodes[e.nodes[k] - 1].y : m.nodes[e.nodes[k] - 1].x) / nc;
+    }
     double lmin = std::numeric_limits<double>::max(), lmax = 0;
     for (int k = 0; k < nc; ++k) {
       const Node& p = m.nodes[e.nodes[(k + nc - 1) % nc] - 1];
@@ -481,6 +491,37 @@ class PairLayout {
     const double rb = body == 0 ? gp().base_radius : gw().base_radius;
     const double rb_other = body == 0 ? gw().base_radius : gp().base_radius;
     return (pair_.centre_distance() * std::sin(params_.pressure_angle) - rb * roll) / rb_other;
+  }
+  // The highest roll of body b's drive flank that the other gear's tip corner passes within gap of
+  // beyond the kinematic path (over the wheel's flank as a pair leaves, the pinion's as it enters),
+  // traced in steps of a 4000th of the pinion's pitch angle.
+  double corner_trace_top(int b, double gap) const {
+    const int o = 1 - b;
+    const ToothProfile &own = tp(b), &other = tp(o);
+    const Point2 corner = other.involute(other.tip_roll());
+    const double th_end = gp().tip_roll - pair_.lowest_contact_roll_pinion(), step = 2 * pi / gp().teeth / 4000;
+    double top = b == 0 ? pair_.lowest_contact_roll_pinion() : pair_.lowest_contact_roll_wheel();
+    for (int i = 0; i < 4000; ++i) {
+      const double th = b == 1 ? th_end + i * step : -i * step;
+      const Point2 p = place(corner, tooth_angle(o, th, 0), centre(o));
+      const Point2 q = place({p[0] - centre(b)[0], p[1] - centre(b)[1]}, -tooth_angle(b, th, 0), {0, 0});
+      const auto dist = [&](double u) {
+        const Point2 f = own.involute(u);
+        return std::hypot(q[0] - f[0], q[1] - f[1]);
+      };
+      // Seen from outside, the distance to an involute has one minimum in roll: golden section.
+      const double gr = 0.6180339887498949;
+      double lo = own.involute_roll_min(), hi = own.tip_roll();
+      for (int k = 0; k < 60; ++k) {
+        const double u1 = hi - gr * (hi - lo), u2 = lo + gr * (hi - lo);
+        (dist(u1) < dist(u2) ? hi : lo) = dist(u1) < dist(u2) ? u2 : u1;
+      }
+      const double u = 0.5 * (lo + hi);
+      const Point2 f = own.involute(u), n = own.involute_normal(u);
+      if ((q[0] - f[0]) * n[0] + (q[1] - f[1]) * n[1] > gap) break;
+      top = std::max(top, u);
+    }
+    return top;
   }
   double tooth_angle(int body, double th, int j, double turn = 0) const {
     const double a0 = params_.pressure_angle;
@@ -733,8 +774,9 @@ void measure(GearPairModel& model, const Point2& d, const std::string& context) 
 
 void check_quality(const MeshQuality& q, const std::string& context) {
   if (!(q.min_signed_area > 0))
-    throw ToolError(fmt::format("{}: Gmsh produced a degenerate element (signed area {:.3g} m^2)", context,
-                                q.min_signed_area));
+    throw ToolError(fmt::format("{}: Gmsh produced a degenerate element (signed area {:.3g} m^2 at x = {:.4f}, "
+                                "y = {:.4f} mm)", context, q.min_signed_area, 1e3 * q.min_area_at[0],
+                                1e3 * q.min_area_at[1]));
   if (!(q.min_jacobian_ratio > 0))
     throw ToolError(fmt::format("{}: the mesh has an inverted (curved) element: min det J ratio {:.3g}", context,
                                 q.min_jacobian_ratio));
@@ -829,12 +871,14 @@ GearBodies build_gear_bodies(const analytic::GearPairParameters& params, const B
     const bool lip = layout.tp(b).involute_roll_min() > lowest + 1e-12;
     if (st.refine_off_flank_contact && lip) s.end_refine_labels = s.surface_labels;
     // The other gear's tip corner bears beyond the kinematic path beside the zone switches (load-
-    // extended contact), sliding down this flank from its lowest point of contact: that stretch
-    // (corner_trace_below of arc below it, a tenth of that above) is meshed at the corner size.
+    // extended contact), about this flank's lowest point of contact: corner_trace_below of arc below
+    // it, and above it as far as the corner climbs the flank within corner_trace_gap of it (at
+    // least a tenth of corner_trace_below), is meshed at the corner size.
     if (st.corner_size_factor > 0) {
       const double rb = b == 0 ? layout.gp().base_radius : layout.gw().base_radius;
       const double s0 = 0.5 * rb * lowest * lowest, below = corner_trace_below * params.module;
-      const double lo = std::sqrt(std::max(0.0, 2 * (s0 - below) / rb)), hi = std::sqrt(2 * (s0 + 0.1 * below) / rb);
+      const double lo = std::sqrt(std::max(0.0, 2 * (s0 - below) / rb)),
+                   hi = std::max(std::sqrt(2 * (s0 + 0.1 * below) / rb), layout.corner_trace_top(b, corner_trace_gap));
       s.corner_roll_ranges.push_back({lo, hi});
       // Below the involute start the corner bears on the undercut root curve: down to the radius
       // of the stretch's lower end.
@@ -942,6 +986,7 @@ GearPairModel place_gear_bodies(const GearBodies& bodies, double theta, const an
   q.min_scaled_jacobian = std::min(q0.min_scaled_jacobian, q1.min_scaled_jacobian);
   q.max_aspect_ratio = std::max(q0.max_aspect_ratio, q1.max_aspect_ratio);
   q.min_signed_area = std::min(q0.min_signed_area, q1.min_signed_area);
+  q.min_area_at = q0.min_signed_area <= q1.min_signed_area ? q0.min_area_at : q1.min_area_at;
   q.min_jacobian_ratio = std::min(q0.min_jacobian_ratio, q1.min_jacobian_ratio);
   return std::move(at.model);
 }

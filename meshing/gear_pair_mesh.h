@@ -83,6 +83,7 @@ struct MeshQuality {
                                    // Gauss points for quadratic elements); 1 = square/equilateral
   double max_aspect_ratio = 0;     // longest / shortest corner-to-corner edge
   double min_signed_area = 0;      // [m^2], > 0 means all elements counter-clockwise
+  std::array<double, 2> min_area_at{};  // [m] centroid of that element (where to look)
   double min_jacobian_ratio = 0;   // min over elements of min det J / max det J over the nodes
                                    // and Gauss points (curved quadratic elements; 1 if affine)
 };

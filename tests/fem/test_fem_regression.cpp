@@ -127,11 +127,14 @@ TEST_CASE("Condensed contact with node-to-segment rows agrees with ccx's contact
   // Requirement: fem.condensed_constraints = "node_to_segment" (the alternative rows) reaches
   // the solver, and its k agrees with the independent formulation, ccx's surface-to-surface penalty
   // contact on the same meshes (the ccx gold), within the 1 % the default rows are held to, with
-  // the same FE zones and all checks passing.
+  // the same FE zones and all checks passing. Node-to-segment rows want the finer surface as the
+  // slave: here the pinion, whose flank near its root carries the corner-size stretch where the
+  // entering pair bears (with the default tip-side slave, the wheel's coarser flank, k is 1.2 % low
+  // at theta = 0.10805 on level 0, 0.5 % on level 2, and within 0.05 % of the mortar rows on level 3).
   const auto ccx = read_gold("chen2021_c025_L0.csv");
   const fs::path case_file = fs::temp_directory_path() / ("gearval_fem_nts_" + std::to_string(::getpid()) + ".toml");
   gearval::write_file_atomic(case_file, gearval::read_file(fs::path(GEARVAL_SOURCE_DIR) / "cases/chen2021_c025.toml") +
-                                            "\n[fem]\ncondensed_constraints = \"node_to_segment\"\n");
+                                            "\n[fem]\ncondensed_constraints = \"node_to_segment\"\nslave = \"pinion\"\n");
   const fs::path out = solve("nts", "", case_file.string());
   const auto now = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
   REQUIRE(now.rows.size() == ccx.rows.size());

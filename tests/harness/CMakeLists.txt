@@ -9,3 +9,7 @@ set_tests_properties(campaign_resume_and_faults PROPERTIES LABELS "requires_ccx;
 add_test(NAME case_docs_current
   COMMAND bash -c "diff <(cat ${PROJECT_SOURCE_DIR}/cases/README.head.md; $<TARGET_FILE:gearval> schema) ${PROJECT_SOURCE_DIR}/cases/README.md || { echo 'cases/README.md is stale: run tools/update-case-docs'; exit 1; }")
 set_tests_properties(case_docs_current PROPERTIES LABELS unit)
+add_test(NAME campaign_cache
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cache.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test_work/campaign_cache)
+set_tests_properties(campaign_cache PROPERTIES LABELS requires_ccx TIMEOUT 600)

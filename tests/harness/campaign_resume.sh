@@ -68,11 +68,15 @@ nfail=$(grep -c '^campaign: FAILED' "$work/c.log" || true)
 [ "$nfail" -eq 1 ] || { echo "FAIL: expected exactly one failed job, got $nfail"; exit 1; }
 grep '^campaign: FAILED' "$work/c.log"
 grep -q 'log:' "$work/c.log"
-/usr/bin/python3 - "$work/c/chen2021/failed_jobs.json" <<'PY'
-import json, sys
+/usr/bin/python3 - "$work/c/chen2021/failed_jobs.json" "$work/c" <<'PY'
+import json, os, sys
 failed = json.load(open(sys.argv[1]))
 assert len(failed) == 1, failed
-print("failed_jobs.json:", failed[0]["label"], "-", failed[0]["reason"][:80])
+# The record names the failed job's kept files and log relative to the campaign directory.
+for k in ("kept", "log"):
+    assert not os.path.isabs(failed[0][k]) and os.path.exists(os.path.join(sys.argv[2], failed[0][k])), (k, failed[0])
+assert os.path.isfile(os.path.join(sys.argv[2], failed[0]["kept"], "job.log")), failed[0]
+print("failed_jobs.json:", failed[0]["label"], "-", failed[0]["reason"][:80], "- kept in", failed[0]["kept"])
 PY
 grep -q 'FAIL .*campaign job(s) feeding this check failed' "$work/c/chen2021/logs/gate.log" ||
   { echo "FAIL: the gate did not mark the checks of the failed wear state"; exit 1; }

@@ -24,6 +24,9 @@ fs::path fake_gearval(const fs::path& dir) {
                       "  silent) exit 0 ;;\n"
                       "  checkfail) echo 'x_m' > $out/result.csv; exit 1 ;;\n"
                       "  hang) sleep 30 ;;\n"
+                      "  bulk|bulkfail) mkdir -p $out/ccx; echo 'x_m' > $out/result.csv; echo deck > $out/ccx/job.inp\n"
+                      "    head -c 4096 /dev/zero > $out/ccx/job.sti; echo 1 > $out/ccx/job.dof; : > $out/ccx/job.12d\n"
+                      "    if [ $mode = bulkfail ]; then exit 3; fi ;;\n"
                       "esac\n";
   fs::permissions(p, fs::perms::owner_all);
   return p;
@@ -113,5 +116,45 @@ TEST_CASE("A job may declare exit codes that still carry a result", "[campaign]"
   Job crash = job("crash");
   crash.result_exit_codes = {0, 1};
   CHECK(cache.execute(crash, fake).status == JobStatus::failed);  // a signal never counts
+  fs::remove_all(root);
+}
+
+TEST_CASE("A finished entry keeps results, logs and decks, not the bulk intermediates, and a failure keeps everything",
+          "[campaign]") {
+  const fs::path root = fs::temp_directory_path() / "gearval_cache_bulk";
+  fs::remove_all(root);
+  fs::create_directories(root);
+  const auto fake = fake_gearval(root);
+  {
+    const JobCache cache(root);
+    const Job j = job("bulk");
+    REQUIRE(cache.execute(j, fake).status == JobStatus::done);
+    const fs::path e = cache.entry(j);
+    CHECK(fs::exists(e / "result.csv"));
+    CHECK(fs::exists(e / "job.log"));
+    CHECK(fs::exists(e / "ccx" / "job.inp"));
+    for (const char* f : {"ccx/job.sti", "ccx/job.dof", "ccx/job.12d"}) CHECK_FALSE(fs::exists(e / f));
+    const std::string manifest = gearval::read_file(e / "manifest.json");
+    CHECK(manifest.find("\"ccx/job.sti\"") != std::string::npos);  // the manifest says what went
+    CHECK(manifest.find("\"removed_bytes\": 4098") != std::string::npos);
+    CHECK(cache.valid(j));
+
+    // A failed job keeps its whole directory, and its record names it.
+    const JobOutcome f = cache.execute(job("bulkfail"), fake);
+    REQUIRE(f.status == JobStatus::failed);
+    CHECK(f.kept == cache.failed_files(job("bulkfail")));
+    CHECK(fs::exists(f.kept / "ccx" / "job.sti"));
+    const auto recorded = cache.failure(job("bulkfail"));
+    REQUIRE(recorded);
+    CHECK(recorded->kept == f.kept);
+    CHECK(gearval::read_file(root / "cache" / "key_bulkfail.failed.json").find("\"kept\": \"failed/key_bulkfail\"") !=
+          std::string::npos);
+  }
+  {
+    const JobCache keeping(root / "keep", true);  // --keep-work
+    const Job j = job("bulk");
+    REQUIRE(keeping.execute(j, fake).status == JobStatus::done);
+    CHECK(fs::exists(keeping.entry(j) / "ccx" / "job.sti"));
+  }
   fs::remove_all(root);
 }

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# Requirement: a campaign's cache holds what reproduces and explains its results, not bulk
+# intermediates; `gearval cache du | gc | verify` report its size, remove what no current job
+# refers to, and find a corrupt entry that the next run then recomputes byte-identically; bodies
+# deleted after a run are rebuilt when a new solve needs them; a campaign that would not fit on
+# its file system refuses before any work (exit 2); --keep-work keeps the intermediates.
+# Usage: campaign_cache.sh GEARVAL SOURCE_DIR WORK_DIR
+set -euo pipefail
+gearval=$1 src=$2 work=$3
+rm -rf "$work"; mkdir -p "$work"
+case=$src/cases/chen2021.toml
+small=(--level 0 --cycles 0 --no-convergence -j 2)
+fail() { echo "FAIL: $*"; exit 1; }
+# Exit 1 is the gate's verdict on these tiny campaigns; anything above is a failure.
+campaign() { local rc=0; "$gearval" campaign "$@" || rc=$?; [ "$rc" -le 1 ] || return "$rc"; }
+
+echo "== a finished campaign keeps no bulk intermediates"
+campaign "$case" --out "$work/a" --theta 0.1,0.3 "${small[@]}" > "$work/a.log" 2>&1
+grep -q "campaign: deleted the condensed gear bodies" "$work/a.log" || fail "bodies not deleted"
+[ -z "$(find "$work/a" -name '*.bin' -o -name '*.sti' -o -name '*.dof' -o -name '*.frd' -o -name '*.12d')" ] ||
+  fail "bulk intermediates left: $(find "$work/a" -name '*.bin' -o -name '*.sti' -o -name '*.dof' | head -3)"
+[ -z "$(find "$work/a/bodies" -name '*.inp')" ] || fail "body decks left"
+size_kb=$(du -sk "$work/a" | awk '{print $1}')
+echo "campaign directory: $size_kb kB"
+[ "$size_kb" -lt 5000 ] || fail "campaign directory is $size_kb kB"
+"$gearval" cache du "$work/a" > "$work/du.txt"
+grep -Eq '^chen2021 +fem +2 ' "$work/du.txt" || { cat "$work/du.txt"; fail "du does not list the two FE entries"; }
+grep -q '^total' "$work/du.txt" || fail "du has no total"
+cp "$work/a/chen2021/tvms_fem.csv" "$work/tvms_before.csv"
+
+echo "== verify finds a flipped byte, the next run recomputes that entry alone"
+"$gearval" cache verify "$work/a" | grep -q "all intact" || fail "fresh cache not intact"
+entry=$(grep -l '"kind": "fem"' "$work"/a/cache/*/manifest.json | head -1 | xargs dirname)
+printf 'X' | dd of="$entry/tvms_fem.csv" bs=1 seek=10 conv=notrunc 2>/dev/null
+rc=0; "$gearval" cache verify "$work/a" > "$work/verify.txt" || rc=$?
+[ "$rc" -eq 1 ] || fail "verify exit $rc on a corrupt entry"
+grep -q "corrupt: cache/$(basename "$entry") (chen2021 fem .*): tvms_fem.csv checksum mismatch" "$work/verify.txt" ||
+  { cat "$work/verify.txt"; fail "verify does not name the corrupt entry"; }
+campaign "$case" --out "$work/a" --theta 0.1,0.3 "${small[@]}" > "$work/a2.log" 2>&1
+grep -q "cache entry of chen2021 fem .* corrupted (tvms_fem.csv checksum mismatch): recomputing" "$work/a2.log" ||
+  fail "the run did not recompute the corrupt entry"
+grep -q "store image was deleted after an earlier run: rebuilding" "$work/a2.log" || fail "bodies not rebuilt for the solve"
+[ "$(grep -c '^campaign: done chen2021 fem' "$work/a2.log")" -eq 1 ] || fail "more than the corrupt entry reran"
+cmp "$work/tvms_before.csv" "$work/a/chen2021/tvms_fem.csv" || fail "recomputed results differ"
+"$gearval" cache verify "$work/a" | grep -q "all intact" || fail "not intact after the rerun"
+
+echo "== a fully cached rerun needs no bodies"
+campaign "$case" --out "$work/a" --theta 0.1,0.3 "${small[@]}" > "$work/a3.log" 2>&1
+grep -q "rebuilding" "$work/a3.log" && fail "a fully cached rerun rebuilt the bodies"
+[ "$(grep -c '^campaign: done' "$work/a3.log" || true)" -eq 0 ] || fail "a fully cached rerun ran jobs"
+
+echo "== gc removes what the current jobs do not refer to"
+campaign "$case" --out "$work/a" --theta 0.1 "${small[@]}" > "$work/a4.log" 2>&1
+"$gearval" cache gc "$work/a" --dry-run > "$work/gc_dry.txt"
+grep -q "^would free 1 item(s)" "$work/gc_dry.txt" || { cat "$work/gc_dry.txt"; fail "gc --dry-run"; }
+n=$(find "$work/a/cache" -mindepth 1 -maxdepth 1 -type d | wc -l)
+"$gearval" cache gc "$work/a" > "$work/gc.txt"
+[ "$(find "$work/a/cache" -mindepth 1 -maxdepth 1 -type d | wc -l)" -eq $((n - 1)) ] || fail "gc did not remove one entry"
+campaign "$case" --out "$work/a" --theta 0.1 "${small[@]}" > "$work/a5.log" 2>&1
+[ "$(grep -c '^campaign: cached' "$work/a5.log")" -eq 3 ] || fail "gc removed a referenced entry"
+
+echo "== low disk: refused before any work"
+rc=0; "$gearval" campaign "$case" --out "$work/c" --theta 0.1 "${small[@]}" --free-space-MB 1 > "$work/c.log" 2>&1 || rc=$?
+[ "$rc" -eq 2 ] || fail "exit $rc, expected 2"
+grep -Eq "need about [0-9]+ MB on the file system of .*, which has 1 MB free" "$work/c.log" || { cat "$work/c.log"; fail "message"; }
+[ -z "$(find "$work/c/cache" -mindepth 1 2>/dev/null)" ] || fail "work started"
+
+echo "== --keep-work keeps the bodies and their decks"
+campaign "$case" --out "$work/k" --theta 0.1 "${small[@]}" --keep-work > "$work/k.log" 2>&1
+[ -n "$(find "$work/k/bodies" -name '*.bin')" ] || fail "--keep-work: no body image"
+[ -n "$(find "$work/k/bodies/work" -name 'job.inp')" ] || fail "--keep-work: no body deck"
+echo "campaign cache: OK"
