@@ -35,6 +35,7 @@ add_subdirectory(util)
 add_subdirectory(analytic)
 add_subdirectory(meshing)
 add_subdirectory(fem)
+add_subdirectory(case_model)
 add_subdirectory(reports)
 add_subdirectory(harness)
 

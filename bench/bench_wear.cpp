@@ -4,8 +4,8 @@
 #include <benchmark/benchmark.h>
 
 #include "analytic/wear_evolution.h"
-#include "harness/case_file.h"
-#include "harness/wear_case.h"
+#include "case_model/case_file.h"
+#include "case_model/wear_case.h"
 
 namespace {
 

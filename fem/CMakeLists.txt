@@ -13,6 +13,6 @@ add_library(gearval_fem
 add_library(gearval::fem ALIAS gearval_fem)
 target_include_directories(gearval_fem PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gearval_fem
-  PUBLIC gearval::meshing gearval::case gearval::analytic gearval::util Eigen3::Eigen
+  PUBLIC gearval::meshing gearval::analytic gearval::util Eigen3::Eigen
   PRIVATE CHOLMOD::CHOLMOD LAPACK::LAPACK gearval_warnings)
 target_compile_definitions(gearval_fem PRIVATE GEARVAL_MODEL_VERSION="${GEARVAL_MODEL_VERSION}")

@@ -15,7 +15,6 @@
 #include <cstring>
 
 #include "fem/ccx_runner.h"
-#include "harness/case_file.h"
 #include "util/atomic_file.h"
 #include "util/binary_image.h"
 #include "util/error.h"
@@ -133,7 +132,7 @@ CondensedGears from_image(const std::string& in, const std::string& key, const s
   return p;
 }
 
-std::shared_ptr<CondensedGears> build(const Case& c, const BodyRequest& rq, const std::string& key) {
+std::shared_ptr<CondensedGears> build(const FemProblem& c, const BodyRequest& rq, const std::string& key) {
   const auto t0 = std::chrono::steady_clock::now();
   auto p = std::make_shared<CondensedGears>();
   p->key = key;
@@ -229,7 +228,7 @@ class FileLock {
 
 }  // namespace
 
-std::string body_key(const Case& c, const BodyRequest& rq) {
+std::string body_key(const FemProblem& c, const BodyRequest& rq) {
   const auto& g = c.gear;
   const auto& m = c.mesh;
   std::string text = "gear bodies\n";
@@ -255,7 +254,7 @@ std::string body_key(const Case& c, const BodyRequest& rq) {
   return sha256_hex(text);
 }
 
-std::shared_ptr<const CondensedGears> condensed_gears(const Case& c, const BodyRequest& rq) {
+std::shared_ptr<const CondensedGears> condensed_gears(const FemProblem& c, const BodyRequest& rq) {
   const std::string key = body_key(c, rq);
   static std::mutex mutex;
   static std::map<std::string, std::shared_future<std::shared_ptr<const CondensedGears>>> memory;

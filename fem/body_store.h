@@ -10,11 +10,8 @@
 
 #include "analytic/wear_state.h"
 #include "fem/condensed_body.h"
+#include "fem/fem_problem.h"
 #include "meshing/gear_pair_mesh.h"
-
-namespace gearval {
-struct Case;
-}
 
 namespace gearval::fem {
 
@@ -39,12 +36,12 @@ struct BodyRequest {
 
 // Everything the bodies depend on: gear geometry and material, [mesh] settings and level, plane,
 // the worn profile when meshed, the ccx version and the model version.
-std::string body_key(const Case& c, const BodyRequest& request);
+std::string body_key(const FemProblem& c, const BodyRequest& request);
 
 // The bodies of `request`: from this process's memory, else from the store (checksum verified; a
 // corrupt entry is rebuilt), else built (under a lock on the store entry, so two processes do
 // not build the same one) and published atomically. Thread-safe.
-std::shared_ptr<const CondensedGears> condensed_gears(const Case& c, const BodyRequest& request);
+std::shared_ptr<const CondensedGears> condensed_gears(const FemProblem& c, const BodyRequest& request);
 
 // What is wrong with a store image ("" = its checksum trailer matches its contents).
 std::string body_image_problem(const std::filesystem::path& file);

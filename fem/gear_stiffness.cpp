@@ -20,7 +20,6 @@
 #include "analytic/mesh_stiffness.h"
 #include "fem/ccx_runner.h"
 #include "fem/condensed_contact.h"
-#include "harness/case_file.h"
 #include "meshing/gear_pair_mesh.h"
 #include "fem/body_store.h"
 #include "util/atomic_file.h"
@@ -162,12 +161,12 @@ bool tip_nearer_wheel(const analytic::GearPair& pair, const analytic::PairContac
   return to_wheel_tip < to_pinion_tip;
 }
 
-ContactFormulation contact_formulation(const Case& c) {
+ContactFormulation contact_formulation(const FemProblem& c) {
   return c.fem.contact_auto ? contact_for_order(quadratic(c.mesh.element)) : c.fem.contact;
 }
 
-LoadControl load_control(const Case& c) {
-  const std::string at = c.source.empty() ? std::string("case") : c.source.string();
+LoadControl load_control(const FemProblem& c) {
+  const std::string at = c.origin.empty() ? std::string("case") : c.origin;
   const bool s2s = contact_formulation(c) == ContactFormulation::surface_to_surface;
   if (c.fem.load_control == LoadControl::torque && s2s)
     throw InputError(fmt::format(
@@ -202,8 +201,8 @@ double interpolate_rotation(const std::vector<double>& torques, const std::vecto
                                           torque, torques.front(), torques.back()));
 }
 
-PositionResult solve_position(const Case& c, const PositionRequest& rq) {
-  const double T = c.operation.torque;
+PositionResult solve_position(const FemProblem& c, const PositionRequest& rq) {
+  const double T = c.torque;
   const double s = c.fem.tangent_step;
   PositionResult r;
   r.theta = rq.theta;
@@ -235,7 +234,7 @@ PositionResult solve_position(const Case& c, const PositionRequest& rq) {
     mr.settings = c.mesh;
     mr.settings.level = rq.level;
     mr.timeout_seconds = c.fem.timeout;
-    model = meshing::build_gear_pair_mesh(c, mr);
+    model = meshing::build_gear_pair_mesh(c.gear, mr, c.name);
   }
   std::unique_ptr<meshing::FlankWearDepth> wear_depth;
   if (wear_as_gap) wear_depth = std::make_unique<meshing::FlankWearDepth>(c.gear, c.mesh, *rq.wear);
@@ -889,7 +888,7 @@ bool load_extended_candidate(const analytic::GearPair& pair, double theta) {
   return pair.reduce(theta) > pair.dtp_duration() && switch_distance(pair, theta) < extended_window * pair.mesh_period();
 }
 
-double first_increment(const Case& c, const analytic::GearPair& pair, double theta) {
+double first_increment(const FemProblem& c, const analytic::GearPair& pair, double theta) {
   return load_extended_candidate(pair, theta) ? c.fem.first_increment_extended : c.fem.first_increment;
 }
 

@@ -32,13 +32,10 @@
 
 #include "analytic/gear_geometry.h"
 #include "analytic/wear_state.h"
+#include "fem/fem_problem.h"
 #include "fem/fem_settings.h"
 #include "meshing/mesh_model.h"
 #include "meshing/mesh_settings.h"
-
-namespace gearval {
-struct Case;
-}
 
 namespace gearval::fem {
 
@@ -96,13 +93,13 @@ struct PositionResult {
 
 // Builds the mesh (meshing/), writes the deck, runs ccx in request.dir, reads the results.
 // Throws ToolError (mesher or ccx failed) or InputError.
-PositionResult solve_position(const Case& c, const PositionRequest& request);
+PositionResult solve_position(const FemProblem& c, const PositionRequest& request);
 
 // Contact formulation actually used for a case (auto -> by element order).
-ContactFormulation contact_formulation(const Case& c);
+ContactFormulation contact_formulation(const FemProblem& c);
 // Hub load control actually used (auto -> torque for node-to-surface, rotation for
 // surface-to-surface contact). InputError for torque with surface-to-surface contact.
-LoadControl load_control(const Case& c);
+LoadControl load_control(const FemProblem& c);
 // Rotation-controlled solve: the pinion rotation at `torque`, linear between the two samples
 // (torque ascending with rotation) that bracket it. Throws std::invalid_argument outside them.
 double interpolate_rotation(const std::vector<double>& torques, const std::vector<double>& rotations,
@@ -125,7 +122,7 @@ inline constexpr double extended_window = 0.09;
 bool load_extended_candidate(const analytic::GearPair& pair, double theta);
 // First load increment of a solve at theta: fem.first_increment_extended at a load-extended
 // candidate, fem.first_increment elsewhere.
-double first_increment(const Case& c, const analytic::GearPair& pair, double theta);
+double first_increment(const FemProblem& c, const analytic::GearPair& pair, double theta);
 
 // Peak memory of one solve on a mesh per position at a mesh level [MB], for a scheduler's memory
 // budget: ccx contact 449 / 704 / 1183 / 2145 / 4088 MB at levels 0-4, condensed per position

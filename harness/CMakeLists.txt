@@ -1,10 +1,3 @@
-add_library(gearval_case case_file.cpp case_schema.cpp wear_case.cpp)
-add_library(gearval::case ALIAS gearval_case)
-target_include_directories(gearval_case PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(gearval_case
-  PUBLIC gearval::analytic gearval::util
-  PRIVATE tomlplusplus::tomlplusplus gearval_warnings)
-
 add_library(gearval_campaign campaign.cpp job_cache.cpp cache_admin.cpp)
 add_library(gearval::campaign ALIAS gearval_campaign)
 target_link_libraries(gearval_campaign

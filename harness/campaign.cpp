@@ -18,7 +18,7 @@
 #include "fem/ccx_runner.h"
 #include "fem/gci.h"
 #include "fem/gear_stiffness.h"
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "util/atomic_file.h"
 #include "util/csv.h"
 #include "util/error.h"
@@ -52,7 +52,7 @@ Plan plan_campaign(const CampaignOptions& o) {
   for (const auto& file : o.cases) {
     const Case c = load_case(file);
     const analytic::GearPair pair = make_gear_pair(c);  // rejects non-physical cases up front
-    fem::load_control(c);  // ... and FE settings ccx cannot solve
+    fem::load_control(fem_problem(c));  // ... and FE settings ccx cannot solve
     if (std::find(plan.case_names.begin(), plan.case_names.end(), c.name) != plan.case_names.end())
       throw InputError(fmt::format("{}: case name '{}' used twice in one campaign (set [case] name)",
                                    file.string(), c.name));

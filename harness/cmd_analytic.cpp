@@ -6,7 +6,7 @@
 
 #include "analytic/iso6336.h"
 #include "analytic/mesh_stiffness.h"
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "harness/commands.h"
 #include "util/atomic_file.h"
 #include "util/csv.h"

@@ -33,9 +33,9 @@
 #include "fem/body_store.h"
 #include "fem/gci.h"
 #include "fem/gear_stiffness.h"
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "harness/commands.h"
-#include "harness/wear_case.h"
+#include "case_model/wear_case.h"
 #include "util/atomic_file.h"
 #include "util/csv.h"
 #include "util/error.h"
@@ -89,6 +89,7 @@ std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, co
   std::vector<Outcome> out(tasks.size());
   std::atomic<std::size_t> next{0};
   std::mutex io;
+  const fem::FemProblem problem = fem_problem(c);
   auto worker = [&] {
     for (std::size_t n = next++; n < order.size(); n = next++) {
       const std::size_t i = order[n];
@@ -106,7 +107,7 @@ std::vector<Outcome> run_tasks(const Case& c, const std::vector<Task>& tasks, co
       rq.body_store = fo.body_store;
       rq.keep_work = fo.keep_work;
       try {
-        o.result = fem::solve_position(c, rq);
+        o.result = fem::solve_position(problem, rq);
         o.ok = true;
       } catch (const std::exception& e) {
         o.error = e.what();
@@ -459,8 +460,8 @@ void run_fem(const FemOptions& o) {
       condensed ? fmt::format("condensed (exact {} contact on ccx's gear stiffness matrices, {} sliding, torque T)",
                               c.fem.condensed_mortar ? "mortar" : "node-to-segment",
                               c.fem.condensed_finite_sliding ? "finite" : "small")
-                : fmt::format("{} ({} control), penalty {} E/h", fem::contact_name(fem::contact_formulation(c)),
-                              fem::load_control(c) == fem::LoadControl::rotation ? "rotation" : "torque",
+                : fmt::format("{} ({} control), penalty {} E/h", fem::contact_name(fem::contact_formulation(fem_problem(c))),
+                              fem::load_control(fem_problem(c)) == fem::LoadControl::rotation ? "rotation" : "torque",
                               c.fem.penalty_factor);
   std::cout << fmt::format("gearval fem {}: plane {}, contact {}, {}, T = {} N m, {} job(s), {} thread(s) each\n",
                            c.name, fem::plane_name(c.fem.plane), contact_text, levels_text, c.operation.torque, o.jobs,
@@ -468,7 +469,7 @@ void run_fem(const FemOptions& o) {
   if (condensed && (o.penalty_factor > 0 || c.fem.centred_pass))
     std::cerr << "gearval fem: warning: fem.contact_solver = \"condensed\" solves the contact exactly: the penalty "
                  "factor and fem.centred_pass have no effect\n";
-  if (!condensed && c.fem.centred_pass && fem::load_control(c) == fem::LoadControl::torque)
+  if (!condensed && c.fem.centred_pass && fem::load_control(fem_problem(c)) == fem::LoadControl::torque)
     std::cerr << "gearval fem: warning: fem.centred_pass = true has no effect under torque control (it re-solves "
                  "at interpolated rotations); k and k_t come from the torque steps\n";
   if (o.convergence) return convergence(c, o, study_levels, out);
@@ -531,7 +532,7 @@ void run_fem_bodies(const BodiesOptions& o) {
   br.store = o.body_store;
   br.work = o.body_store.empty() ? out / "work" : fs::path(o.body_store) / "work";
   br.keep_work = o.keep_work;
-  const auto bodies = fem::condensed_gears(c, br);
+  const auto bodies = fem::condensed_gears(fem_problem(c), br);
   write_file_atomic(out / "bodies.csv", fem::bodies_csv(*bodies));
   write_file_atomic(out / "bodies_timing.csv", fem::bodies_timing_csv(*bodies));
   std::cout << fmt::format("gearval fem-bodies {}: level {}, {}: {} + {} nodes, key {}{}\n", c.name, br.level,

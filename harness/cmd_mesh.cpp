@@ -14,9 +14,9 @@
 #include <iostream>
 #include <set>
 
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "harness/commands.h"
-#include "harness/wear_case.h"
+#include "case_model/wear_case.h"
 #include "meshing/gear_pair_mesh.h"
 #include "meshing/mesh_io.h"
 #include "meshing/synthetic_wear.h"
@@ -171,7 +171,7 @@ void add_mesh_commands(CLI::App& app) {
         rq.settings.geometry == meshing::ProfileGeometry::generated ? "rack-generated" : "idealised",
         wear_label);
 
-    const meshing::GearPairModel model = meshing::build_gear_pair_mesh(c, rq);
+    const meshing::GearPairModel model = meshing::build_gear_pair_mesh(c.gear, rq, c.name);
     for (const auto& w : model.warnings) std::cerr << "gearval: warning: " << w << "\n";
     const auto& q = model.quality;
 

@@ -25,7 +25,7 @@
 #include "analytic/mesh_stiffness.h"
 #include "analytic/wear_mesh.h"
 #include "analytic/wear_state.h"
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "harness/commands.h"
 #include "reports/comparison.h"
 #include "reports/gate.h"

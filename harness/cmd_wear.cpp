@@ -15,9 +15,9 @@
 #include <iostream>
 
 #include "analytic/wear_evolution.h"
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "harness/commands.h"
-#include "harness/wear_case.h"
+#include "case_model/wear_case.h"
 #include "util/atomic_file.h"
 #include "util/csv.h"
 #include "util/error.h"

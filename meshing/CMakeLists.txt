@@ -8,5 +8,5 @@ add_library(gearval_meshing
 add_library(gearval::meshing ALIAS gearval_meshing)
 target_include_directories(gearval_meshing PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gearval_meshing
-  PUBLIC gearval::analytic gearval::case gearval::util
+  PUBLIC gearval::analytic gearval::util
   PRIVATE Gmsh::Gmsh fmt::fmt gearval_warnings)

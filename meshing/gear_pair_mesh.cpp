@@ -13,7 +13,6 @@
 #include <set>
 #include <thread>
 
-#include "harness/case_file.h"
 #include "meshing/gear_outline.h"
 #include "meshing/gmsh_mesher.h"
 #include "util/error.h"
@@ -784,9 +783,6 @@ void check_quality(const MeshQuality& q, const std::string& context) {
 
 }  // namespace
 
-GearPairModel build_gear_pair_mesh(const Case& c, const MeshRequest& request) {
-  return build_gear_pair_mesh(c.gear, request, c.name);
-}
 
 GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& params,
                                    const MeshRequest& request, const std::string& case_name) {

@@ -38,10 +38,6 @@
 #include "meshing/mesh_model.h"
 #include "meshing/mesh_settings.h"
 
-namespace gearval {
-struct Case;
-}
-
 namespace gearval::meshing {
 
 struct MeshRequest {
@@ -111,9 +107,7 @@ struct GearPairModel {
 // Builds the model. Throws InputError for an impossible geometry or request (message names the
 // case and theta), ToolError if Gmsh refuses, crashes or times out (names case, theta and
 // Gmsh's message). Deterministic: the same inputs give the same mesh, byte for byte.
-GearPairModel build_gear_pair_mesh(const Case& c, const MeshRequest& request);
-
-// Same, from gear parameters directly (case_name only labels messages).
+// case_name labels the messages.
 GearPairModel build_gear_pair_mesh(const analytic::GearPairParameters& gear,
                                    const MeshRequest& request, const std::string& case_name);
 

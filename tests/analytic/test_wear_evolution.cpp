@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "analytic/wear_evolution.h"
-#include "harness/case_file.h"
-#include "harness/wear_case.h"
+#include "case_model/case_file.h"
+#include "case_model/wear_case.h"
 #include "tolerance.h"
 #include "util/error.h"
 

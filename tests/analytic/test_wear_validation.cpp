@@ -9,8 +9,8 @@
 #include <string>
 
 #include "analytic/wear_evolution.h"
-#include "harness/case_file.h"
-#include "harness/wear_case.h"
+#include "case_model/case_file.h"
+#include "case_model/wear_case.h"
 #include "util/atomic_file.h"
 
 using namespace gearval;
@@ -71,12 +71,20 @@ TEST_CASE("Fig. 9: the wear coefficient rises where STP starts (full load)", "[w
     const WearEvolution ev(pair, c.stiffness, operating_point(c), lubricant(c), c.wear);
     for (const auto& s : ev.run()) {
       const auto& path = s.path;
+      // A tooth's path enters the STP once and leaves it once: both switches must be seen.
+      int into_stp = 0, out_of_stp = 0;
       for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-        if (path[i].tooth.zone == MeshZone::dtp && path[i + 1].tooth.zone == MeshZone::stp)
+        if (path[i].tooth.zone == MeshZone::dtp && path[i + 1].tooth.zone == MeshZone::stp) {
+          ++into_stp;
           CHECK(path[i + 1].wear.k_w > path[i].wear.k_w);
-        if (path[i].tooth.zone == MeshZone::stp && path[i + 1].tooth.zone == MeshZone::dtp)
+        }
+        if (path[i].tooth.zone == MeshZone::stp && path[i + 1].tooth.zone == MeshZone::dtp) {
+          ++out_of_stp;
           CHECK(path[i].wear.k_w > path[i + 1].wear.k_w);
+        }
       }
+      CHECK(into_stp == 1);
+      CHECK(out_of_stp == 1);
     }
   }
 }

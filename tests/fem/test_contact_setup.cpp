@@ -11,7 +11,7 @@
 #include "analytic/gear_geometry.h"
 #include "fem/ccx_deck.h"
 #include "fem/gear_stiffness.h"
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "meshing/gear_pair_mesh.h"
 #include "util/atomic_file.h"
 #include "util/csv.h"
@@ -180,7 +180,7 @@ TEST_CASE("the study's switch and near-switch sentinels are the sweep's own posi
 }
 
 TEST_CASE("a small first load increment only at the load-extended positions", "[fem]") {
-  Case c;
+  FemProblem c;
   c.fem.first_increment = 0.5;
   c.fem.first_increment_extended = 0.05;
   const analytic::GearPair pair(c.gear);
@@ -195,7 +195,7 @@ TEST_CASE("a small first load increment only at the load-extended positions", "[
 }
 
 TEST_CASE("load control: auto is torque for node-to-surface, rotation for surface-to-surface", "[fem]") {
-  Case c;  // the defaults: quad4, surface-to-surface contact
+  FemProblem c;  // the defaults: quad4, surface-to-surface contact
   CHECK(contact_formulation(c) == ContactFormulation::surface_to_surface);
   CHECK(load_control(c) == LoadControl::rotation);
   c.fem.contact_auto = true;  // fem.contact = "auto": quad4 -> node-to-surface
@@ -211,7 +211,7 @@ TEST_CASE("load control: auto is torque for node-to-surface, rotation for surfac
   // Torque with surface-to-surface contact is singular in ccx (measured): refused up front, with
   // the case file and the key in the message.
   c.fem.load_control = LoadControl::torque;
-  c.source = "cases/x.toml";
+  c.origin = "cases/x.toml";
   try {
     load_control(c);
     FAIL("torque + surface_to_surface accepted");

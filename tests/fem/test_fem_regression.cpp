@@ -58,8 +58,9 @@ void check_against_gold(const gearval::CsvData& now, const gearval::CsvData& gol
   }
 }
 
-// Two reviewed gold files of the same positions agree in k within `tolerance` and in the FE zones.
-void check_golds_agree(const gearval::CsvData& a, const gearval::CsvData& b, double tolerance, const char* what) {
+// Two results of the same positions (a reviewed gold, this run's solves by another engine) agree
+// in k within `tolerance` and in the FE zones.
+void check_agree(const gearval::CsvData& a, const gearval::CsvData& b, double tolerance, const char* what) {
   REQUIRE(a.rows.size() == b.rows.size());
   for (std::size_t i = 0; i < b.rows.size(); ++i) {
     INFO(what << ": row " << i << " theta " << b.rows[i][b.column("theta_rad")]);
@@ -99,14 +100,16 @@ TEST_CASE("FE regression against gold values: condensed contact on a mesh per po
   // Requirement: fem.mesh_per_position = true (the pair re-meshed at every position with nodes on
   // the kinematic contact points, both gears condensed for it) reproduces its reviewed reference,
   // ccx re-solves both gears under the contact forces at the first position, and the default
-  // engine's gold agrees with it within 0.5 % and the same FE zones (it differs by the flanks'
+  // engine's gold agrees with this run within 0.5 % and the same FE zones (it differs by the flanks'
   // discretisation only: no node on the contact point, the whole flank at the contact size).
   const auto gold = read_gold("chen2021_c025_L0_condensed_per_position.csv");
   const fs::path out = solve("regression_per_position", " --mesh-per-position true");
-  check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
+  const auto per_position = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
+  check_against_gold(per_position, gold);
   const std::string first = gearval::read_file(out / "work" / "N0_L0_p00" / "condensed.txt");
   CHECK(first.find("ccx re-solve vs condensed") != std::string::npos);
-  check_golds_agree(read_gold("chen2021_c025_L0_condensed.csv"), gold, 5e-3, "placed gold against the per-position gold");
+  check_agree(read_gold("chen2021_c025_L0_condensed.csv"), per_position, 5e-3,
+              "placed gold against the per-position solves of this run");
 }
 
 TEST_CASE("FE regression against gold values: ccx penalty contact, and the condensed default agrees with it "
@@ -118,8 +121,9 @@ TEST_CASE("FE regression against gold values: ccx penalty contact, and the conde
   // refinement: fem/README.md "Condensed contact").
   const auto gold = read_gold("chen2021_c025_L0.csv");
   const fs::path out = solve("regression_ccx", " --contact-solver ccx");
-  check_against_gold(gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv"), gold);
-  check_golds_agree(read_gold("chen2021_c025_L0_condensed.csv"), gold, 1e-2, "condensed gold against ccx");
+  const auto ccx = gearval::parse_csv(gearval::read_file(out / "tvms_fem.csv"), "tvms_fem.csv");
+  check_against_gold(ccx, gold);
+  check_agree(read_gold("chen2021_c025_L0_condensed.csv"), ccx, 1e-2, "condensed gold against this run's ccx solves");
 }
 
 TEST_CASE("Condensed contact with node-to-segment rows agrees with ccx's contact (chen2021_c025, level 0)",

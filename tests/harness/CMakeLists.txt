@@ -13,3 +13,7 @@ add_test(NAME campaign_cache
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cache.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
           ${CMAKE_BINARY_DIR}/test_work/campaign_cache)
 set_tests_properties(campaign_cache PROPERTIES LABELS requires_ccx TIMEOUT 600)
+add_test(NAME campaign_relocatable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_relocatable.sh $<TARGET_FILE:gearval> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_BINARY_DIR}/test_work/campaign_relocatable)
+set_tests_properties(campaign_relocatable PROPERTIES LABELS requires_ccx TIMEOUT 600)

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "tolerance.h"
 #include "util/atomic_file.h"
 #include "util/csv.h"

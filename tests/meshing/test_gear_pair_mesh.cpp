@@ -442,7 +442,8 @@ TEST_CASE("a Gmsh crash in the child is a ToolError, the caller survives", "[mes
   // ... and Mesh.Algorithm 8 (segfaults in Gmsh 4.8.4) or any other failure comes back as an error.
   try {
     mesh_outlines({&o}, s, ElementType::quad4, "case block, theta 0 rad", 60, 8);
-    WARN("Gmsh algorithm 8 did not fail on this outline (no crash to observe)");
+    FAIL("Gmsh algorithm 8 did not fail on this outline: this Gmsh no longer crashes there, so the crash path "
+         "went unobserved (find an input that still crashes it)");
   } catch (const ToolError& e) {
     CHECK(std::string(e.what()).find("case block, theta 0 rad") != std::string::npos);
   }

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 #include "util/csv.h"
 #include "util/error.h"
 

@@ -11,8 +11,9 @@
 #include "analytic/gear_geometry.h"
 #include "analytic/stiffness_options.h"
 #include "analytic/wear_evolution.h"
-#include "meshing/mesh_settings.h"
+#include "fem/fem_problem.h"
 #include "fem/fem_settings.h"
+#include "meshing/mesh_settings.h"
 
 namespace gearval {
 
@@ -79,5 +80,8 @@ std::string canonical_case(const Case& c);
 
 // Builds the gear pair, prefixing physics errors with the case file.
 analytic::GearPair make_gear_pair(const Case& c);
+
+// What the FE reference takes of the case (fem/fem_problem.h).
+fem::FemProblem fem_problem(const Case& c);
 
 }  // namespace gearval

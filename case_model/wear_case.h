@@ -2,7 +2,7 @@
 // need the worn profiles of a case at a cycle count.
 #pragma once
 #include "analytic/wear_evolution.h"
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 
 namespace gearval {
 

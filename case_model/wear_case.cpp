@@ -1,4 +1,4 @@
-#include "harness/wear_case.h"
+#include "case_model/wear_case.h"
 
 namespace gearval {
 

@@ -1,4 +1,4 @@
-#include "harness/case_file.h"
+#include "case_model/case_file.h"
 
 #include <fmt/format.h>
 
@@ -257,6 +257,18 @@ analytic::GearPair make_gear_pair(const Case& c) {
     throw InputError(fmt::format("{}: [gear_pair] {}", c.source.empty() ? "case" : c.source.string(),
                                  e.what()));
   }
+}
+
+fem::FemProblem fem_problem(const Case& c) {
+  fem::FemProblem p;
+  p.name = c.name;
+  p.origin = c.source.string();
+  p.gear = c.gear;
+  p.stiffness = c.stiffness;
+  p.torque = c.operation.torque;
+  p.mesh = c.mesh;
+  p.fem = c.fem;
+  return p;
 }
 
 }  // namespace gearval
