@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <set>
 #include <sstream>
 #include <toml++/toml.h>
@@ -176,6 +177,12 @@ Case parse_case(const std::string& toml_text, const std::string& origin) {
     std::string at = origin;
     auto it = leaves.find(key.path);
     const bool given = it != leaves.end();
+    if (key.required && !given) {
+      const auto dot = key.path.find('.');
+      throw InputError(fmt::format("{}: [{}] {}: required, it has no default ({}; a case defines its gear pair, "
+                                   "material and load itself)", origin, key.path.substr(0, dot),
+                                   key.path.substr(dot + 1), key.doc));
+    }
     if (given) {
       at = where(origin, it->second->source());
       if (!convert(*it->second, key.default_value, v))
@@ -194,10 +201,24 @@ Case parse_case(const std::string& toml_text, const std::string& origin) {
   return c;
 }
 
+void check_case_name(const std::string& name, const std::string& where) {
+  const bool ok = !name.empty() && name.size() <= 64 && name != "." && name != ".." &&
+                  std::all_of(name.begin(), name.end(), [](char ch) {
+                    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-' || ch == '.';
+                  });
+  if (!ok)
+    throw InputError(fmt::format("{}'{}' is not a case name (letters, digits, '_', '-', '.', at most 64, not '.' or "
+                                 "'..': it names the case's result directory)", where.empty() ? "" : where + ": ",
+                                 name.size() > 80 ? name.substr(0, 80) + "..." : name));
+}
+
 Case load_case(const std::filesystem::path& file) {
   Case c = parse_case(read_file(file), file.string());
   c.source = file;
-  if (c.name.empty()) c.name = file.stem().string();
+  if (c.name.empty()) {
+    c.name = file.stem().string();
+    check_case_name(c.name, fmt::format("{}: the file name (set [case] name)", file.string()));
+  }
   return c;
 }
 

@@ -61,10 +61,17 @@ struct CaseKey {
   double min = -1e300, max = 1e300;  // inclusive bounds on the file value
   bool min_exclusive = false, max_exclusive = false;
   std::vector<std::string> choices;  // allowed strings for text keys
+  // The key defines the gear pair, its material or its load: no default, a file must set it (a
+  // missing or misspelt section would otherwise validate the wrong gear).
+  bool required = false;
   std::function<void(Case&, const CaseValue&)> apply;  // receives the SI-scaled value
 };
 
 const std::vector<CaseKey>& case_schema();
+
+// A case name names its campaign directory: letters, digits, '_', '-', '.', 1 to 64 of them, not
+// "." or "..". Throws InputError("where: what (hint)") otherwise (no prefix for an empty where).
+void check_case_name(const std::string& name, const std::string& where);
 
 // Parses and validates; throws InputError("file:line: key: message (hint)").
 Case load_case(const std::filesystem::path& file);

@@ -83,20 +83,28 @@ std::vector<CaseKey> build_schema() {
     return k;
   };
   s.push_back(text_key("case.name", "", "label used in reports (defaults to the file stem)"));
-  s.back().apply = [](Case& c, const CaseValue& v) { c.name = text(v); };
+  s.back().apply = [](Case& c, const CaseValue& v) {
+    if (!text(v).empty()) check_case_name(text(v), "");
+    c.name = text(v);
+  };
   s.push_back(text_key("case.description", "", "free text shown in reports"));
 
   // [gear_pair]: Table 1 of the seed (Chen et al. 2021).
   s.push_back(integer("gear_pair.teeth_pinion", 16, "pinion tooth number z1", 3, 1000,
                       [](Case& c, long long v) { c.gear.teeth_pinion = static_cast<int>(v); }));
+  s.back().required = true;
   s.push_back(integer("gear_pair.teeth_wheel", 24, "wheel tooth number z2", 3, 10000,
                       [](Case& c, long long v) { c.gear.teeth_wheel = static_cast<int>(v); }));
+  s.back().required = true;
   s.push_back(real("gear_pair.module_mm", 4.5, "module m", "m", 1e-3, 0, 1e4,
                    [](Case& c, double v) { c.gear.module = v; }));
+  s.back().required = true;
   s.push_back(real("gear_pair.face_width_mm", 14, "face width b", "m", 1e-3, 0, 1e5,
                    [](Case& c, double v) { c.gear.face_width = v; }));
+  s.back().required = true;
   s.push_back(real("gear_pair.pressure_angle_deg", 20, "pressure angle alpha0", "rad", deg, 0, 45,
                    [](Case& c, double v) { c.gear.pressure_angle = v; }));
+  s.back().required = true;
   s.push_back(real("gear_pair.addendum_coefficient", 1.0, "addendum coefficient h_a*", "", 1, 0, 3,
                    [](Case& c, double v) { c.gear.addendum_coefficient = v; }));
   s.push_back(real("gear_pair.tip_clearance_coefficient", 0.5,
@@ -105,19 +113,24 @@ std::vector<CaseKey> build_schema() {
                    false));
   s.push_back(real("gear_pair.bore_radius_pinion_mm", 20, "pinion bore (hub) radius r_int", "m",
                    1e-3, 0, 1e5, [](Case& c, double v) { c.gear.bore_radius_pinion = v; }));
+  s.back().required = true;
   s.push_back(real("gear_pair.bore_radius_wheel_mm", 20, "wheel bore (hub) radius r_int", "m",
                    1e-3, 0, 1e5, [](Case& c, double v) { c.gear.bore_radius_wheel = v; }));
+  s.back().required = true;
 
   // [material]
   s.push_back(real("material.youngs_modulus_GPa", 210, "Young's modulus E (both gears)", "Pa", 1e9,
                    0, 1e4, [](Case& c, double v) { c.gear.youngs_modulus = v; }));
+  s.back().required = true;
   s.push_back(real("material.poisson_ratio", 0.3, "Poisson's ratio nu, in (0, 0.5)", "", 1, 0, 0.5,
                    [](Case& c, double v) { c.gear.poisson_ratio = v; }));
+  s.back().required = true;
   s.back().max_exclusive = true;
 
   // [operation]
   s.push_back(real("operation.torque_Nm", 302, "pinion torque T", "N m", 1, 0, 1e9,
                    [](Case& c, double v) { c.operation.torque = v; }));
+  s.back().required = true;
   s.push_back(real("operation.pinion_speed_rpm", 100, "pinion speed", "rpm", 1, 0, 1e6,
                    [](Case& c, double v) { c.operation.pinion_speed = v; }));
 

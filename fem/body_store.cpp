@@ -18,6 +18,7 @@
 #include "util/atomic_file.h"
 #include "util/binary_image.h"
 #include "util/error.h"
+#include "util/file_lock.h"
 #include "util/hash.h"
 #include "util/work_files.h"
 
@@ -206,25 +207,6 @@ std::shared_ptr<CondensedGears> build(const FemProblem& c, const BodyRequest& rq
                c.name.c_str(), rq.level, p->wall_s, p->mesh.body[0].nodes.size(), p->mesh.body[1].nodes.size());
   return p;
 }
-
-// Holds an exclusive flock on a file while alive.
-class FileLock {
- public:
-  explicit FileLock(const fs::path& path) : fd_(::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644)) {
-    if (fd_ < 0) throw ToolError(fmt::format("cannot open the lock file {}: {}", path.string(), std::strerror(errno)));
-    while (::flock(fd_, LOCK_EX) != 0)
-      if (errno != EINTR) throw ToolError(fmt::format("cannot lock {}: {}", path.string(), std::strerror(errno)));
-  }
-  ~FileLock() {
-    ::flock(fd_, LOCK_UN);
-    ::close(fd_);
-  }
-  FileLock(const FileLock&) = delete;
-  FileLock& operator=(const FileLock&) = delete;
-
- private:
-  int fd_;
-};
 
 }  // namespace
 

@@ -13,6 +13,7 @@
 #include "util/atomic_file.h"
 #include "util/csv.h"
 #include "util/error.h"
+#include "util/file_lock.h"
 
 namespace gearval::campaign {
 
@@ -129,6 +130,10 @@ std::vector<UsageRow> disk_usage(const fs::path& dir) {
 
 Collected collect_garbage(const fs::path& dir, bool dry_run) {
   require_campaign_dir(dir);
+  const FileLock lock(dir / "campaign.lock", FileLock::Mode::try_once);  // not while a campaign runs there
+  if (!lock.held())
+    throw InputError(fmt::format("{}: a campaign is running on this directory: run gc when it has finished",
+                                 dir.string()));
   std::set<std::string> keys;
   for (const auto& p : sorted_children(dir / "cases")) {
     if (p.filename().string().size() < 10 || p.string().substr(p.string().size() - 10) != ".jobs.json") continue;

@@ -25,7 +25,8 @@ struct Collected {
 
 // Removes the cache entries, failure records, kept files, logs and body images that no case's
 // current jobs (DIR/cases/<case>.jobs.json, written by each campaign run) refer to, and the work
-// directories of job processes that no longer run. With dry_run: only lists them.
+// directories of job processes that no longer run. With dry_run: only lists them. Refuses
+// (InputError) while a campaign holds the directory's lock.
 Collected collect_garbage(const std::filesystem::path& dir, bool dry_run);
 
 struct Verified {

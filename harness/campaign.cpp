@@ -22,6 +22,7 @@
 #include "util/atomic_file.h"
 #include "util/csv.h"
 #include "util/error.h"
+#include "util/file_lock.h"
 #include "util/hash.h"
 #include "util/subprocess.h"
 
@@ -35,6 +36,15 @@ namespace {
 std::string number_arg(double x) { return format_number(x); }
 
 }  // namespace
+
+// The external tools every campaign needs, found before any work starts (ToolError, exit 3):
+// ccx solves, and gmsh's version enters every cache key (the mesher links the same release).
+void require_tools() {
+  (void)fem::ccx_executable();
+  if (find_on_path("gmsh").empty())
+    throw ToolError("Gmsh 'gmsh' not found on PATH: install it (apt-get install gmsh); its version is part of "
+                    "every cache key");
+}
 
 std::string tool_versions() {
   static const std::string versions = [] {
@@ -573,6 +583,17 @@ int run_campaign_plan(const CampaignOptions& o, const Plan& plan);
 int run_campaign(const CampaignOptions& o) {
   if (o.executor != "local" && o.executor != "slurm")
     throw InputError(fmt::format("--executor {}: not one of local, slurm", o.executor));
+  if (!o.dry_run) require_tools();
+  // One campaign per output directory at a time: a second one refuses before it writes anything.
+  std::unique_ptr<FileLock> lock;
+  if (!o.dry_run) {
+    fs::create_directories(o.out);
+    lock = std::make_unique<FileLock>(o.out / "campaign.lock", FileLock::Mode::try_once);
+    if (!lock->held())
+      throw InputError(fmt::format("{}: another campaign is running on this directory ({} is locked): wait for it "
+                                   "to finish, or choose another --out", o.out.string(),
+                                   (o.out / "campaign.lock").string()));
+  }
   const Plan plan = plan_campaign(o);
   if (o.dry_run) {
     for (const auto& j : plan.jobs)

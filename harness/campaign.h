@@ -38,6 +38,8 @@ struct Plan {
 
 // Tool versions that enter every cache key ("ccx 2.20; gmsh 4.8.4; gearval model X").
 std::string tool_versions();
+// Throws ToolError naming a missing external tool (ccx, gmsh) before a campaign starts.
+void require_tools();
 
 Plan plan_campaign(const CampaignOptions& options);
 

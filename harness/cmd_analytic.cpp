@@ -103,7 +103,7 @@ void add_analytic_commands(CLI::App& app) {
         if (lo) allowed += fmt::format("{}{:g}", key.min_exclusive ? "> " : "≥ ", key.min);
         if (hi) allowed += fmt::format("{}{}{:g}", lo ? ", " : "", key.max_exclusive ? "< " : "≤ ", key.max);
       }
-      std::string def = describe_value(key.default_value);
+      const std::string def = key.required ? std::string("required") : describe_value(key.default_value);
       std::cout << fmt::format("| `{}` | {} | {} | {} |\n", key.path.substr(sec.size() + 1), def,
                                allowed, key.doc);
     }

@@ -31,6 +31,7 @@
 #include "analytic/gear_geometry.h"
 #include "fem/ccx_deck.h"
 #include "fem/body_store.h"
+#include "fem/ccx_runner.h"
 #include "fem/gci.h"
 #include "fem/gear_stiffness.h"
 #include "case_model/case_file.h"
@@ -437,6 +438,7 @@ void run_fem(const FemOptions& o) {
         o.wear_representation == "gap" ? fem::WearRepresentation::gap : fem::WearRepresentation::geometry;
     c.values["fem.wear_representation"] = o.wear_representation;
   }
+  if (o.from_solutions.empty()) (void)fem::ccx_executable();  // a missing ccx: exit 3 before any work
   const analytic::GearPair pair(c.gear);
   const fs::path out(o.out);
   fs::create_directories(out);
@@ -524,6 +526,7 @@ void run_fem_bodies(const BodiesOptions& o) {
   analytic::WearState state;
   const bool worn = o.cycles > 0 && c.fem.wear_representation == fem::WearRepresentation::geometry;
   if (worn) state = wear_state_at(c, o.cycles);
+  (void)fem::ccx_executable();  // a missing ccx: exit 3 before any work
   const fs::path out(o.out);
   fs::create_directories(out);
   fem::BodyRequest br;

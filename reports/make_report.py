@@ -31,7 +31,6 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 FE_LABEL = ["FE (CalculiX)"]  # main() relabels synthetic fixture data
 PNG_METADATA = {"Software": None}  # no matplotlib version string: reruns byte-identical
-PAPER = {0.0: (3.1, 12.6, 5.3), 225000.0: (3.1, 12.2, 4.5)}  # Chen et al. 2021, Table 2 [%]
 
 
 class Missing(Exception):
@@ -263,7 +262,8 @@ def table2_rows(comp):
     rows = []
     for s in comp.get("states", []):
         n = float(s["cycles"])
-        p = PAPER.get(n)
+        paper = s.get("paper_pct")  # the paper's Table 2, written by compare for the paper's pair only
+        p = (paper["max_diff_stp"], paper["max_diff_dtp"], paper["mean_diff"]) if paper else None
         def v(key):
             x = s.get(key)
             return math.nan if x is None else float(x)

@@ -1,5 +1,5 @@
 find_package(OpenSSL REQUIRED)
-add_library(gearval_util error.cpp atomic_file.cpp csv.cpp subprocess.cpp hash.cpp work_files.cpp)
+add_library(gearval_util error.cpp atomic_file.cpp csv.cpp subprocess.cpp hash.cpp work_files.cpp file_lock.cpp)
 add_library(gearval::util ALIAS gearval_util)
 target_include_directories(gearval_util PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(gearval_util PUBLIC fmt::fmt PRIVATE OpenSSL::Crypto gearval_warnings)

@@ -33,6 +33,9 @@ ProcessResult run_process(const ProcessSpec& spec);
 // "unavailable" if it cannot run or prints none: tool versions for cache keys.
 std::string first_output_line(const std::vector<std::string>& argv, const std::string& needle);
 
+// The executable `name` on PATH, or "" if there is none.
+std::string find_on_path(const std::string& name);
+
 // Absolute path of the running executable (/proc/self/exe).
 std::filesystem::path self_executable();
 

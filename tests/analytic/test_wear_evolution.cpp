@@ -7,6 +7,7 @@
 #include "analytic/wear_evolution.h"
 #include "case_model/case_file.h"
 #include "case_model/wear_case.h"
+#include "case_text.h"
 #include "tolerance.h"
 #include "util/error.h"
 
@@ -110,7 +111,7 @@ TEST_CASE("units scale: a geometrically similar pair at equal stress", "[wear][e
 }
 
 TEST_CASE("[wear] case section: defaults, options and wear_state_at", "[wear][case]") {
-  const gearval::Case def = gearval::parse_case("", "defaults");
+  const gearval::Case def = gearval::parse_case(gearval::test::complete_case(""), "defaults");
   CHECK(def.wear.output_cycles == std::vector<double>{0, 2.25e5, 5e5, 1e6});
   CHECK(def.wear.step_control == StepControl::adaptive);
   CHECK(def.wear.archard.pressure == ContactPressure::max);
@@ -118,18 +119,18 @@ TEST_CASE("[wear] case section: defaults, options and wear_state_at", "[wear][ca
   CHECK(def.wear.archard.roughness_group == RoughnessGroup::half_width);
   CHECK(def.wear.archard.group_modulus == ContactModulus::e_prime);
   CHECK(def.lubrication.dynamic_viscosity == 0.1);
-  const gearval::Case c = gearval::parse_case(
+  const gearval::Case c = gearval::parse_case(gearval::test::complete_case(
       "[wear]\noutput_cycles = [0, 50000]\ncontact_pressure = \"mean\"\nmax_increment_um = 0.2\n"
-      "film_thickness = \"pan_hamrock\"\ngroup_modulus = \"E_star\"\n",
+      "film_thickness = \"pan_hamrock\"\ngroup_modulus = \"E_star\"\n"),
       "inline");
   CHECK(c.wear.output_cycles == std::vector<double>{0, 5e4});
   CHECK(c.wear.archard.pressure == ContactPressure::mean);
   CHECK(c.wear.archard.film == FilmThickness::pan_hamrock);
   CHECK(c.wear.archard.group_modulus == ContactModulus::e_star);
   CHECK(c.wear.max_increment == near(0.2e-6, 1e-15));
-  CHECK_THROWS_AS(gearval::parse_case("[wear]\ncontact_pressure = \"peak\"\n", "bad"),
+  CHECK_THROWS_AS(gearval::parse_case(gearval::test::complete_case("[wear]\ncontact_pressure = \"peak\"\n"), "bad"),
                   gearval::InputError);
-  CHECK_THROWS_AS(gearval::parse_case("[wear]\noutput_cycles = [-1]\n", "bad"), gearval::InputError);
+  CHECK_THROWS_AS(gearval::parse_case(gearval::test::complete_case("[wear]\noutput_cycles = [-1]\n"), "bad"), gearval::InputError);
 
   // The library entry point equals the snapshot of the full run at an output cycle count.
   gearval::Case small = def;

@@ -3,7 +3,9 @@
 # intermediates; `gearval cache du | gc | verify` report its size, remove what no current job
 # refers to, and find a corrupt entry that the next run then recomputes byte-identically; bodies
 # deleted after a run are rebuilt when a new solve needs them; a campaign that would not fit on
-# its file system refuses before any work (exit 2); --keep-work keeps the intermediates.
+# its file system refuses before any work (exit 2); --keep-work keeps the intermediates; a missing
+# ccx or gmsh stops a campaign (and gearval fem) with exit 3 before any work; a second campaign
+# on a directory in use refuses (exit 2) and leaves the first unharmed, and so does gc.
 # Usage: campaign_cache.sh GEARVAL SOURCE_DIR WORK_DIR
 set -euo pipefail
 gearval=$1 src=$2 work=$3
@@ -69,4 +71,30 @@ echo "== --keep-work keeps the bodies and their decks"
 campaign "$case" --out "$work/k" --theta 0.1 "${small[@]}" --keep-work > "$work/k.log" 2>&1
 [ -n "$(find "$work/k/bodies" -name '*.bin')" ] || fail "--keep-work: no body image"
 [ -n "$(find "$work/k/bodies/work" -name 'job.inp')" ] || fail "--keep-work: no body deck"
+echo "== two campaigns on one directory: the second refuses, the first is unharmed"
+campaign "$case" --out "$work/l" --theta 0.1,0.3 "${small[@]}" > "$work/l1.log" 2>&1 &
+first=$!
+for _ in $(seq 1 200); do [ -e "$work/l/cases/chen2021.jobs.json" ] && break; sleep 0.05; done  # written under the lock
+rc=0; "$gearval" campaign "$case" --out "$work/l" --theta 0.1,0.3 "${small[@]}" > "$work/l2.log" 2>&1 || rc=$?
+rc_gc=0; "$gearval" cache gc "$work/l" > "$work/l_gc.log" 2>&1 || rc_gc=$?
+wait "$first" || fail "the first campaign failed: $(tail -n 3 "$work/l1.log")"
+[ "$rc" -eq 2 ] && grep -q "another campaign is running on this directory" "$work/l2.log" ||
+  { cat "$work/l2.log"; fail "second campaign: exit $rc"; }
+[ "$rc_gc" -eq 2 ] && grep -q "a campaign is running on this directory" "$work/l_gc.log" || fail "gc during a campaign: exit $rc_gc"
+cmp "$work/tvms_before.csv" "$work/l/chen2021/tvms_fem.csv" || fail "the first campaign's results differ"
+"$gearval" cache verify "$work/l" | grep -q "all intact" || fail "the first campaign's cache is not intact"
+
+echo "== a missing external tool: exit 3 naming it, before any work"
+rc=0; GEARVAL_CCX=/nonexistent/ccx "$gearval" campaign "$case" --out "$work/t1" --theta 0.1 "${small[@]}" > "$work/t1.log" 2>&1 || rc=$?
+[ "$rc" -eq 3 ] && grep -q "GEARVAL_CCX=/nonexistent/ccx is not an executable file" "$work/t1.log" && [ ! -e "$work/t1" ] ||
+  { cat "$work/t1.log"; fail "missing ccx: exit $rc"; }
+mkdir -p "$work/bin"  # a PATH with neither gmsh nor ccx on it
+ccx=$(command -v ccx)
+rc=0; PATH="$work/bin" GEARVAL_CCX="$ccx" "$gearval" campaign "$case" --out "$work/t2" --theta 0.1 "${small[@]}" \
+  > "$work/t2.log" 2>&1 || rc=$?
+[ "$rc" -eq 3 ] && grep -q "Gmsh 'gmsh' not found on PATH" "$work/t2.log" && [ ! -e "$work/t2" ] ||
+  { cat "$work/t2.log"; fail "missing gmsh: exit $rc"; }
+rc=0; PATH="$work/bin" "$gearval" fem "$case" --theta 0.1 --level 0 --out "$work/t3" > "$work/t3.log" 2>&1 || rc=$?
+[ "$rc" -eq 3 ] && grep -q "CalculiX 'ccx' not found on PATH" "$work/t3.log" && [ ! -e "$work/t3" ] ||
+  { cat "$work/t3.log"; fail "gearval fem without ccx: exit $rc"; }
 echo "campaign cache: OK"

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "case_model/case_file.h"
+#include "case_text.h"
 #include "tolerance.h"
 #include "util/atomic_file.h"
 #include "util/csv.h"
@@ -17,7 +18,7 @@ using gearval::test::near;
 namespace {
 std::string error_of(const std::string& text) {
   try {
-    parse_case(text, "bad.toml");
+    parse_case(gearval::test::complete_case(text), "bad.toml");
   } catch (const InputError& e) {
     return e.what();
   }
@@ -49,7 +50,7 @@ TEST_CASE("The shipped Table 1 case resolves to SI values", "[case]") {
 }
 
 TEST_CASE("An empty case gets every default and says so", "[case]") {
-  const Case c = parse_case("", "empty.toml");
+  const Case c = parse_case(gearval::test::complete_case(""), "empty.toml");
   CHECK(c.tvms.points_per_period >= 360);
   CHECK(c.stiffness.fillet_angle == analytic::FilletAngle::straight_root);
   const std::string d = describe_case(c);
@@ -80,30 +81,30 @@ TEST_CASE("Wrong types, ranges and choices are errors naming the key", "[case]")
 TEST_CASE("The contact solver's options: defaults, overrides and range", "[case][fem]") {
   // Defaults (cases/README.md): the condensed solver with mortar rows, finite sliding
   // and corners above 7 deg, on teeth with a 0.05 mm tip edge round.
-  const Case d = parse_case("", "empty.toml");
+  const Case d = parse_case(gearval::test::complete_case(""), "empty.toml");
   CHECK(d.fem.contact_solver == gearval::fem::ContactSolver::condensed);
   CHECK(d.fem.condensed_finite_sliding);
   CHECK(d.fem.condensed_corner_angle == Approx(7.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
   CHECK(d.fem.condensed_mortar);
   CHECK(d.mesh.tip_edge_radius == Approx(0.05e-3).epsilon(1e-12));
-  const Case c = parse_case("[fem]\ncontact_solver = \"ccx\"\ncondensed_sliding = \"small\"\n"
+  const Case c = parse_case(gearval::test::complete_case("[fem]\ncontact_solver = \"ccx\"\ncondensed_sliding = \"small\"\n"
                             "condensed_corner_angle_deg = 10\ncondensed_constraints = \"node_to_segment\"\n"
-                            "[mesh]\ntip_edge_radius_mm = 0\n", "c.toml");
+                            "[mesh]\ntip_edge_radius_mm = 0\n"), "c.toml");
   CHECK_FALSE(c.fem.condensed_mortar);
   CHECK(c.fem.contact_solver == gearval::fem::ContactSolver::ccx);
   CHECK(c.mesh.tip_edge_radius == 0);
   CHECK_FALSE(c.fem.condensed_finite_sliding);
   CHECK(c.fem.condensed_corner_angle == Approx(10.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
-  CHECK_THROWS_AS(parse_case("[fem]\ncondensed_corner_angle_deg = 95\n", "bad.toml"), gearval::InputError);
-  CHECK_THROWS_AS(parse_case("[fem]\ncondensed_sliding = \"large\"\n", "bad.toml"), gearval::InputError);
-  CHECK_THROWS_AS(parse_case("[fem]\ncondensed_constraints = \"nts\"\n", "bad.toml"), gearval::InputError);
+  CHECK_THROWS_AS(parse_case(gearval::test::complete_case("[fem]\ncondensed_corner_angle_deg = 95\n"), "bad.toml"), gearval::InputError);
+  CHECK_THROWS_AS(parse_case(gearval::test::complete_case("[fem]\ncondensed_sliding = \"large\"\n"), "bad.toml"), gearval::InputError);
+  CHECK_THROWS_AS(parse_case(gearval::test::complete_case("[fem]\ncondensed_constraints = \"nts\"\n"), "bad.toml"), gearval::InputError);
 }
 
 TEST_CASE("The GCI study's levels and reference are checked and applied", "[case][fem]") {
-  const Case d = parse_case("", "empty.toml");
+  const Case d = parse_case(gearval::test::complete_case(""), "empty.toml");
   CHECK(d.fem.convergence_levels == std::vector<int>{2, 3, 4, 5});
   CHECK(d.fem.gci_reference == gearval::fem::GciReference::finest_triplet);
-  const Case c = parse_case("[fem]\nconvergence_levels = [3, 1, 2, 2]\ngci_reference = \"own_triplet\"\n", "c.toml");
+  const Case c = parse_case(gearval::test::complete_case("[fem]\nconvergence_levels = [3, 1, 2, 2]\ngci_reference = \"own_triplet\"\n"), "c.toml");
   CHECK(c.fem.convergence_levels == std::vector<int>{1, 2, 3});  // sorted, duplicates dropped
   CHECK(c.fem.gci_reference == gearval::fem::GciReference::own_triplet);
   CHECK(error_of("[fem]\nconvergence_levels = [0, 1.5, 2]\n")
@@ -116,13 +117,13 @@ TEST_CASE("The GCI study's levels and reference are checked and applied", "[case
 }
 
 TEST_CASE("Integers are accepted for real-valued keys", "[case]") {
-  CHECK(parse_case("[operation]\ntorque_Nm = 100\n", "x").operation.torque == 100.0);
+  CHECK(parse_case(gearval::test::complete_case("[operation]\ntorque_Nm = 100\n"), "x").operation.torque == 100.0);
 }
 
 TEST_CASE("Canonical case text ignores labels but not values", "[case]") {
-  const Case a = parse_case("[case]\nname = \"a\"\n", "a");
-  const Case b = parse_case("[case]\nname = \"b\"\n", "b");
-  const Case c = parse_case("[operation]\ntorque_Nm = 301\n", "c");
+  const Case a = parse_case(gearval::test::complete_case("[case]\nname = \"a\"\n"), "a");
+  const Case b = parse_case(gearval::test::complete_case("[case]\nname = \"b\"\n"), "b");
+  const Case c = parse_case(gearval::test::complete_case("[operation]\ntorque_Nm = 301\n"), "c");
   CHECK(canonical_case(a) == canonical_case(b));
   CHECK(canonical_case(a) != canonical_case(c));
 }
@@ -133,10 +134,65 @@ TEST_CASE("CLI exit codes: 0 on success, 2 on a bad case file or a non-physical 
   CHECK(run_cli("check " + std::string(GEARVAL_SOURCE_DIR) + "/cases/chen2021.toml") == 0);
   std::ofstream(dir / "typo.toml") << "[gear_pair]\nmodul_mm = 4.5\n";
   CHECK(run_cli("check " + (dir / "typo.toml").string()) == 2);
-  std::ofstream(dir / "bore.toml") << "[gear_pair]\nbore_radius_pinion_mm = 40\n";
+  std::ofstream(dir / "bore.toml") << gearval::test::complete_case("[gear_pair]\nbore_radius_pinion_mm = 40\n");
   CHECK(run_cli("tvms " + (dir / "bore.toml").string() + " --out " + dir.string()) == 2);
   CHECK(run_cli("check " + (dir / "missing.toml").string()) == 2);
   CHECK(run_cli("no-such-command") == 2);
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("A case defines its gear pair, material and load: no defaults for them", "[case]") {
+  // An empty file, or one whose [gear_pair] is misspelt, would otherwise validate the paper's pair.
+  CHECK(error_of("") == "");  // error_of completes the case: the fragment itself is fine
+  auto bare_error = [](const std::string& text) {
+    try {
+      parse_case(text, "bare.toml");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  CHECK(bare_error("").find("bare.toml: [gear_pair] teeth_pinion: required") == 0);
+  const std::string full = gearval::test::complete_case("");
+  for (const char* key : {"teeth_pinion", "teeth_wheel", "module_mm", "face_width_mm", "pressure_angle_deg",
+                          "bore_radius_pinion_mm", "bore_radius_wheel_mm", "youngs_modulus_GPa", "poisson_ratio",
+                          "torque_Nm"}) {
+    INFO(key);
+    std::string without;  // the complete case less that one line
+    std::size_t pos = 0;
+    for (std::size_t eol; (eol = full.find('\n', pos)) != std::string::npos; pos = eol + 1)
+      if (full.compare(pos, std::string(key).size() + 2, std::string(key) + " =") != 0) without += full.substr(pos, eol - pos + 1);
+    const std::string e = bare_error(without);
+    CHECK(e.find(std::string("] ") + key + ": required, it has no default") != std::string::npos);
+  }
+  CHECK_NOTHROW(parse_case(full, "full.toml"));
+  // Modelling options keep their documented defaults.
+  CHECK(parse_case(full, "full.toml").gear.tip_clearance_coefficient == 0.5);
+}
+
+TEST_CASE("A case name is an identifier: it names a directory inside the output", "[case]") {
+  for (const char* bad : {"../../etc/evil", "a/b", "..", ".", "with space", "tab\there"}) {
+    INFO(bad);
+    const std::string e = error_of(std::string("[case]\nname = \"") + bad + "\"\n");
+    CHECK(e.find("bad.toml:2: case.name: '") == 0);
+    CHECK(e.find("is not a case name") != std::string::npos);
+  }
+  CHECK(error_of("[case]\nname = \"" + std::string(65, 'a') + "\"\n").find("is not a case name") != std::string::npos);
+  const std::string huge = error_of("[case]\nname = \"" + std::string(1000000, 'a') + "\"\n");
+  CHECK(huge.find("is not a case name") != std::string::npos);
+  CHECK(huge.size() < 400);  // one readable line, not the megabyte
+  for (const char* good : {"chen2021", "chen2021_c025", "liang-19.48", std::string(64, 'z').c_str()})
+    CHECK(parse_case(gearval::test::complete_case(std::string("[case]\nname = \"") + good + "\"\n"), "ok.toml").name == good);
+  // A name taken from the file stem is checked too.
+  const auto dir = std::filesystem::temp_directory_path() / "gearval_case_name_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "my case.toml") << gearval::test::complete_case("");
+  try {
+    load_case(dir / "my case.toml");
+    FAIL("a file stem with a space became a case name");
+  } catch (const InputError& e) {
+    CHECK(std::string(e.what()).find("set [case] name") != std::string::npos);
+  }
   std::filesystem::remove_all(dir);
 }
 
@@ -145,7 +201,7 @@ TEST_CASE("The resolved case TOML re-reads to the same case", "[case]") {
   const Case again = parse_case(resolved_case_toml(c), "resolved.toml");
   CHECK(canonical_case(again) == canonical_case(c));
   CHECK(again.name == c.name);
-  const Case quoted = parse_case("[case]\ndescription = \"a \\\"quoted\\\" \\\\ text\"\n", "q");
+  const Case quoted = parse_case(gearval::test::complete_case("[case]\ndescription = \"a \\\"quoted\\\" \\\\ text\"\n"), "q");
   CHECK(parse_case(resolved_case_toml(quoted), "r").values.at("case.description") ==
         quoted.values.at("case.description"));
 }
@@ -154,8 +210,8 @@ TEST_CASE("stiffness.angle_sign flips the reported contact angle, never the stif
   const auto dir = std::filesystem::temp_directory_path() / "gearval_sign_test";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
-  std::ofstream(dir / "tian.toml") << "[stiffness]\nangle_sign = \"tian\"\n";
-  std::ofstream(dir / "seed.toml") << "[stiffness]\nangle_sign = \"chen2021\"\n";
+  std::ofstream(dir / "tian.toml") << gearval::test::complete_case("[stiffness]\nangle_sign = \"tian\"\n");
+  std::ofstream(dir / "seed.toml") << gearval::test::complete_case("[stiffness]\nangle_sign = \"chen2021\"\n");
   REQUIRE(run_cli("tvms " + (dir / "tian.toml").string() + " --points 16 --out " + (dir / "t").string()) == 0);
   REQUIRE(run_cli("tvms " + (dir / "seed.toml").string() + " --points 16 --out " + (dir / "s").string()) == 0);
   const CsvData t = parse_csv(read_file(dir / "t" / "tvms_analytic.csv"), "t");

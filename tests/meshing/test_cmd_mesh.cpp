@@ -10,6 +10,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "case_text.h"
+
 namespace fs = std::filesystem;
 
 namespace {
@@ -48,7 +50,7 @@ TEST_CASE("gearval mesh: bad input exits with 2", "[cli]") {
   fs::create_directories(dir);
   {
     std::ofstream c(dir / "bad.toml");
-    c << "[gear_pair]\nbore_radius_pinion_mm = 35\n";  // beyond the pinion root circle
+    c << gearval::test::complete_case("[gear_pair]\nbore_radius_pinion_mm = 35\n");  // beyond the pinion root circle
   }
   CHECK(run("mesh " + (dir / "bad.toml").string() + " --theta 0.1 --out " + (dir / "o").string()) == 2);
   CHECK(run(std::string("mesh ") + GEARVAL_SOURCE_DIR + "/cases/chen2021.toml --theta 0.1 --element hex20 --out " +
