@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "util/error.h"
+#include "util/numbers.h"
 
 namespace gearval::analytic {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 void require_positive(double v, const char* what) {
   if (!(v > 0)) throw InputError(fmt::format("{} must be positive, got {}", what, v));

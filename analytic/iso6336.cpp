@@ -1,4 +1,5 @@
 #include "analytic/iso6336.h"
+#include "util/numbers.h"
 
 #include <cmath>
 
@@ -14,7 +15,7 @@ IsoStiffness iso6336_method_b(const GearPair& pair, double torque) {
   r.c_th = 1.0 / r.q_prime;
   // Basic rack dedendum h_fP/m = h_a* + c*; alpha_n in degrees.
   const double hfp = p.addendum_coefficient + p.tip_clearance_coefficient;
-  const double alpha_deg = p.pressure_angle * 180.0 / 3.14159265358979323846;
+  const double alpha_deg = p.pressure_angle * 180.0 / pi;
   r.correction_b = (1 + 0.5 * (1.2 - hfp)) * (1 - 0.02 * (20.0 - alpha_deg));
   const double ft_per_b = torque / pair.pinion().pitch_radius / (p.face_width * 1e3);  // N/mm
   r.load_factor = ft_per_b < 100.0 ? ft_per_b / 100.0 : 1.0;

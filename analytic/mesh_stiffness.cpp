@@ -1,11 +1,11 @@
 #include "analytic/mesh_stiffness.h"
+#include "util/numbers.h"
 
 #include <cmath>
 
 namespace gearval::analytic {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 }
 
 double hertz_stiffness(double youngs_modulus, double poisson_ratio, double face_width) {

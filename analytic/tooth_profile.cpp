@@ -7,11 +7,11 @@
 #include <functional>
 
 #include "util/error.h"
+#include "util/numbers.h"
 
 namespace gearval::analytic {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 double polar(const Point2& p) { return std::atan2(p[1], p[0]); }
 double radius(const Point2& p) { return std::hypot(p[0], p[1]); }

@@ -1,4 +1,5 @@
 #include "analytic/tooth_stiffness.h"
+#include "util/numbers.h"
 
 #include <fmt/format.h>
 
@@ -8,7 +9,6 @@
 namespace gearval::analytic {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 constexpr int cells = 96;  // table cells over the contact range; 10-point Gauss per cell
 using Gauss = boost::math::quadrature::gauss<double, 10>;
 }  // namespace

@@ -10,6 +10,7 @@
 #include "analytic/stiffness_options.h"
 #include "analytic/wear_mesh.h"
 #include "analytic/wear_state.h"
+#include "util/numbers.h"
 
 namespace gearval::analytic {
 
@@ -33,7 +34,7 @@ struct WearSettings {
 
 struct OperatingPoint {
   double torque = 302;                               // pinion torque T [N m]
-  double pinion_speed = 100 * 2 * 3.14159265358979323846 / 60;  // omega_1 [rad/s]
+  double pinion_speed = 100 * 2 * pi / 60;  // omega_1 [rad/s]
 };
 
 // Contact conditions of one wear-grid node (one mating point pair) at a given wear state.

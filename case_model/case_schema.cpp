@@ -8,11 +8,12 @@
 #include "case_model/case_file.h"
 #include "util/csv.h"
 #include "util/error.h"
+#include "util/numbers.h"
 
 namespace gearval {
 
 namespace {
-constexpr double deg = 3.14159265358979323846 / 180.0;
+constexpr double deg = degree;
 
 double num(const CaseValue& v) {
   return std::holds_alternative<double>(v) ? std::get<double>(v)

@@ -1,11 +1,12 @@
 #include "case_model/wear_case.h"
+#include "util/numbers.h"
 
 namespace gearval {
 
 analytic::OperatingPoint operating_point(const Case& c) {
   analytic::OperatingPoint op;
   op.torque = c.operation.torque;
-  op.pinion_speed = c.operation.pinion_speed * 2.0 * 3.14159265358979323846 / 60.0;  // rpm -> rad/s
+  op.pinion_speed = c.operation.pinion_speed * 2.0 * pi / 60.0;  // rpm -> rad/s
   return op;
 }
 

@@ -21,6 +21,7 @@
 #include "util/file_lock.h"
 #include "util/hash.h"
 #include "util/work_files.h"
+#include "util/numbers.h"
 
 namespace gearval::fem {
 
@@ -343,7 +344,7 @@ std::vector<int> reach_nodes(const meshing::Mesh& body, int gear, const analytic
   const std::array<double, 2> centre = gear == 0 ? std::array<double, 2>{0, 0} : std::array<double, 2>{a, 0};
   const std::array<double, 2> other_centre = gear == 0 ? std::array<double, 2>{a, 0} : std::array<double, 2>{0, 0};
   // The body turns by up to one pitch over a period (either way, for margin).
-  const double pitch = 2 * 3.14159265358979323846 / me.teeth;
+  const double pitch = 2 * pi / me.teeth;
   std::set<int> out;
   for (const auto& [edge, n] : count) {
     if (n != 1) continue;

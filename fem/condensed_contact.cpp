@@ -17,6 +17,7 @@
 #include "util/atomic_file.h"
 #include "util/error.h"
 #include "util/planar.h"
+#include "util/numbers.h"
 
 namespace gearval::fem {
 
@@ -916,7 +917,7 @@ CondensedResult solve_condensed(const meshing::Mesh& mesh, const CondensedReques
   std::string log = fmt::format("# condensed contact solve: {}\n", rq.name);
   log += fmt::format("free dofs: {} {}, {} {}\n", gear_name[0], res.dofs_pinion, gear_name[1], res.dofs_wheel);
   log += rq.mortar ? fmt::format("slave rows: mortar (Gauss points facing the master within {:.0f} deg)\n",
-                                 rq.mortar_facing_angle * 180 / 3.14159265358979323846)
+                                 rq.mortar_facing_angle * 180 / pi)
                    : std::string("slave rows: node-to-segment\n");
   log += fmt::format("slave nodes {} (of them master-side corners {}), candidates {} after {} round(s), first "
                      "window {} m\n",

@@ -27,6 +27,7 @@
 #include "fem/condensed_body.h"
 #include "fem/fem_settings.h"
 #include "meshing/mesh_model.h"
+#include "util/numbers.h"
 
 namespace gearval::fem {
 
@@ -94,14 +95,14 @@ struct CondensedRequest {
   // A surface vertex turning outward by more than this is a convex corner [rad] (fem.condensed_
   // corner_angle_deg): meshed involute vertices turn up to 6.1 deg (level 0), an undercut lip 9.6,
   // a tooth tip corner ~57.
-  double corner_angle = 7.0 * 3.14159265358979323846 / 180.0;
+  double corner_angle = 7.0 * pi / 180.0;
   // Mortar (segment-to-segment) rows for the slave nodes instead of node-to-segment ones: a slave
   // node's gap is its shape-function-weighted mean gap over its edges, so a loaded slave corner
   // spreads its force over the master under its edge instead of pressing one point (fem/README.md,
   // "Mortar rows"). Gauss points whose slave edge faces the master at more than
   // mortar_facing_angle [rad] add nothing (flank on flank: < 5 deg; a tooth tip face: ~60).
   bool mortar = false;
-  double mortar_facing_angle = 30.0 * 3.14159265358979323846 / 180.0;
+  double mortar_facing_angle = 30.0 * pi / 180.0;
   // Bodies condensed beforehand (condense_body), both or neither; without them both are condensed
   // here on `mesh`. Each is the body of `mesh` turned rigidly by `angle` about `centre` from the
   // mesh it was condensed on (`own_mesh`, whose node ids are this mesh's minus `node_offset`).

@@ -2,6 +2,7 @@
 // library can hold them without linking the FE library.
 #pragma once
 #include <vector>
+#include "util/numbers.h"
 
 namespace gearval::fem {
 
@@ -65,7 +66,7 @@ struct FemSettings {
   bool condensed_finite_sliding = true;
   // Condensed solver: a vertex of a contact surface that turns outward by more than this [rad] is a
   // convex corner, constrained against the other surface too (fem/README.md, "Condensed contact").
-  double condensed_corner_angle = 7.0 * 3.14159265358979323846 / 180.0;
+  double condensed_corner_angle = 7.0 * pi / 180.0;
   // Condensed solver: node-to-segment rows for the slave nodes, or mortar (segment-to-segment) rows
   // (fem/README.md, "Mortar rows").
   bool condensed_mortar = true;

@@ -10,11 +10,11 @@
 #include "fem/structured_mesh.h"
 #include "util/atomic_file.h"
 #include "util/error.h"
+#include "util/numbers.h"
 
 namespace gearval::fem {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 // Moment about (cx, cy) of the per-node forces of a "forces" block [N m].
 double moment_of(const DatBlock& forces, const meshing::Mesh& m, double cx, double cy) {

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "util/error.h"
+#include "util/numbers.h"
 
 namespace gearval::fem {
 
@@ -85,7 +86,6 @@ Mesh annulus_mesh(double a, double b, int radial, int circumferential, bool quad
   if (!(a > 0 && b > a) || radial < 1 || circumferential < 3)
     throw InputError(fmt::format("annulus_mesh: need 0 < a < b and enough cells (a {}, b {})", a, b));
   Mesh m;
-  const double pi = 3.14159265358979323846;
   const Block blk = add_block(m, radial, circumferential, quadratic, true, true, 0, [&](double u, double v) {
     const double r = a + (b - a) * u / radial, t = 2 * pi * v / circumferential;
     return meshing::Node{r * std::cos(t), r * std::sin(t)};

@@ -10,6 +10,7 @@
 #include "harness/commands.h"
 #include "util/atomic_file.h"
 #include "util/csv.h"
+#include "util/numbers.h"
 
 namespace gearval::cli {
 
@@ -126,7 +127,7 @@ void add_analytic_commands(CLI::App& app) {
         p.base_radius * 1e3, w.base_radius * 1e3, p.root_radius * 1e3, w.root_radius * 1e3,
         p.scenario == RootScenario::root_below_base ? "root below base" : "root above base",
         w.scenario == RootScenario::root_below_base ? "root below base" : "root above base",
-        pair.contact_ratio(), pair.dtp_duration() * 180 / M_PI, pair.mesh_period() * 180 / M_PI,
+        pair.contact_ratio(), pair.dtp_duration() / degree, pair.mesh_period() / degree,
         base_half_angle(p, c), base_half_angle(w, c), to_string(c.stiffness.angle_sign));
     std::cout << "Case OK.\n";
   });

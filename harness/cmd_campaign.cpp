@@ -33,7 +33,7 @@ void add_campaign_commands(CLI::App& app) {
   static double free_space = -1;
   c->add_option("--free-space-MB", free_space,
                 "free space of the output file system to plan with (default: measured; for quotas that statvfs does not see)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1e12));
   c->callback([] {
     for (const auto& s : cases) o.cases.emplace_back(s);
     if (level >= 0) o.level = level;

@@ -26,8 +26,18 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : static_cast<int>(gearval::ExitCode::bad_input);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // One line, like every other error: what is wrong and where to look.
+    std::string what = e.what();
+    const CLI::App* command = nullptr;
+    if (argc > 1 && argv[1][0] != '-') {
+      for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+        if (sub->get_name() == argv[1]) command = sub;
+      if (!command) what = fmt::format("unknown command '{}'", argv[1]);
+    }
+    std::cerr << fmt::format("gearval: error: {} (see gearval {}--help)\n", what,
+                             command ? command->get_name() + " " : std::string());
+    return static_cast<int>(gearval::ExitCode::bad_input);
   } catch (const gearval::cli::CommandExit& e) {
     return e.code;
   } catch (const gearval::InputError& e) {

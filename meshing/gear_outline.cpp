@@ -7,11 +7,11 @@
 #include <map>
 
 #include "util/error.h"
+#include "util/numbers.h"
 
 namespace gearval::meshing {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 Point2 mirror(const Point2& p) { return {p[0], -p[1]}; }
 

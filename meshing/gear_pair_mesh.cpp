@@ -16,11 +16,11 @@
 #include "meshing/gear_outline.h"
 #include "meshing/gmsh_mesher.h"
 #include "util/error.h"
+#include "util/numbers.h"
 
 namespace gearval::meshing {
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 using analytic::GearGeometry;
 using analytic::ToothProfile;
 

@@ -9,6 +9,7 @@
 #include "util/atomic_file.h"
 #include "util/csv.h"
 #include "util/error.h"
+#include "util/numbers.h"
 
 namespace gearval::reports {
 
@@ -57,7 +58,7 @@ const std::vector<PaperRow>& paper_table2() {
 bool paper_pair(const analytic::GearPairParameters& g, double torque) {
   auto near = [](double a, double b) { return std::fabs(a - b) <= 1e-9 * std::fabs(b); };
   return g.teeth_pinion == 16 && g.teeth_wheel == 24 && near(g.module, 4.5e-3) && near(g.face_width, 14e-3) &&
-         near(g.pressure_angle, 20 * 3.14159265358979323846 / 180) && near(torque, 302);
+         near(g.pressure_angle, 20 * pi / 180) && near(torque, 302);
 }
 
 bool same_cycles(double a, double b) { return std::fabs(a - b) <= 1e-9 * std::max(1.0, std::fabs(b)); }

@@ -6,13 +6,13 @@
 #include "analytic/iso6336.h"
 #include "tolerance.h"
 #include "util/error.h"
+#include "util/numbers.h"
 
 using namespace gearval;
 using namespace gearval::analytic;
 using gearval::test::near;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 GearPairParameters table1(double c = 0.5) {
   GearPairParameters p;  // defaults are Table 1, restated here so a changed default cannot hide
   p.teeth_pinion = 16;

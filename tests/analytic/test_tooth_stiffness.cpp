@@ -6,12 +6,14 @@
 
 #include "analytic/mesh_stiffness.h"
 #include "tolerance.h"
+#include "util/numbers.h"
+
+using gearval::pi;
 
 using namespace gearval::analytic;
 using gearval::test::near;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 GearPairParameters table1(double c = 0.5) {
   GearPairParameters p;

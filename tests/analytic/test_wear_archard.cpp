@@ -7,12 +7,14 @@
 
 #include "analytic/archard_wear.h"
 #include "tolerance.h"
+#include "util/numbers.h"
+
+using gearval::pi;
 
 using namespace gearval::analytic;
 using gearval::test::near;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 constexpr double E = 210e9, nu = 0.3, b = 14e-3;
 const double omega1 = 100 * 2 * pi / 60, omega2 = omega1 * 16 / 24;
 const double rb1 = 0.5 * 4.5e-3 * 16 * std::cos(20 * pi / 180);

@@ -10,12 +10,14 @@
 #include "analytic/tooth_stiffness.h"
 #include "analytic/wear_state.h"
 #include "tolerance.h"
+#include "util/numbers.h"
+
+using gearval::pi;
 
 using namespace gearval::analytic;
 using gearval::test::near;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 // Smooth wear bump A sin^2(pi (xi - r0)/(r1 - r0)) on [r0, r1]: C1, no steps.
 class Bump final : public FlankWear {

@@ -11,6 +11,7 @@
 #include "util/atomic_file.h"
 #include "util/csv.h"
 #include "util/error.h"
+#include "util/numbers.h"
 
 using namespace gearval;
 using gearval::test::near;
@@ -38,7 +39,7 @@ TEST_CASE("The shipped Table 1 case resolves to SI values", "[case]") {
   CHECK(c.gear.teeth_wheel == 24);
   CHECK(c.gear.module == near(4.5e-3, 1e-15));
   CHECK(c.gear.face_width == near(14e-3, 1e-15));
-  CHECK(c.gear.pressure_angle == near(20 * 3.14159265358979323846 / 180, 1e-15));
+  CHECK(c.gear.pressure_angle == near(20 * pi / 180, 1e-15));
   CHECK(c.gear.tip_clearance_coefficient == 0.5);
   CHECK(c.gear.youngs_modulus == near(210e9, 1e-15));
   CHECK(c.gear.bore_radius_pinion == near(20e-3, 1e-15));
@@ -84,7 +85,7 @@ TEST_CASE("The contact solver's options: defaults, overrides and range", "[case]
   const Case d = parse_case(gearval::test::complete_case(""), "empty.toml");
   CHECK(d.fem.contact_solver == gearval::fem::ContactSolver::condensed);
   CHECK(d.fem.condensed_finite_sliding);
-  CHECK(d.fem.condensed_corner_angle == Approx(7.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
+  CHECK(d.fem.condensed_corner_angle == Approx(7.0 * pi / 180.0).epsilon(1e-12));
   CHECK(d.fem.condensed_mortar);
   CHECK(d.mesh.tip_edge_radius == Approx(0.05e-3).epsilon(1e-12));
   const Case c = parse_case(gearval::test::complete_case("[fem]\ncontact_solver = \"ccx\"\ncondensed_sliding = \"small\"\n"
@@ -94,7 +95,7 @@ TEST_CASE("The contact solver's options: defaults, overrides and range", "[case]
   CHECK(c.fem.contact_solver == gearval::fem::ContactSolver::ccx);
   CHECK(c.mesh.tip_edge_radius == 0);
   CHECK_FALSE(c.fem.condensed_finite_sliding);
-  CHECK(c.fem.condensed_corner_angle == Approx(10.0 * 3.14159265358979323846 / 180.0).epsilon(1e-12));
+  CHECK(c.fem.condensed_corner_angle == Approx(10.0 * pi / 180.0).epsilon(1e-12));
   CHECK_THROWS_AS(parse_case(gearval::test::complete_case("[fem]\ncondensed_corner_angle_deg = 95\n"), "bad.toml"), gearval::InputError);
   CHECK_THROWS_AS(parse_case(gearval::test::complete_case("[fem]\ncondensed_sliding = \"large\"\n"), "bad.toml"), gearval::InputError);
   CHECK_THROWS_AS(parse_case(gearval::test::complete_case("[fem]\ncondensed_constraints = \"nts\"\n"), "bad.toml"), gearval::InputError);

@@ -14,12 +14,12 @@
 #include "meshing/mesh_io.h"
 #include "tolerance.h"
 #include "util/error.h"
+#include "util/numbers.h"
 
 using namespace gearval;
 using namespace gearval::meshing;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 analytic::GearPairParameters table1() { return {}; }  // Chen et al. 2021 Table 1 (c* = 0.5)
 
@@ -497,7 +497,7 @@ TEST_CASE("a tip edge round is tangent to the flank and to the tip circle", "[me
   const double rx = (r.flank_point[0] - r.centre[0]) / rho, ry = (r.flank_point[1] - r.centre[1]) / rho;
   CHECK(std::abs(rx * n[0] + ry * n[1]) == Approx(1.0).epsilon(1e-6));
   CHECK(r.angle_flank > r.angle_tip);
-  CHECK(r.angle_flank - r.angle_tip < 3.14159265358979 / 2);
+  CHECK(r.angle_flank - r.angle_tip < pi / 2);
   // A round wider than the tip land is an input error naming the key.
   CHECK_THROWS_WITH(edge_round(flank, tp->tip_roll(), tp->involute_roll_min(), Ra, 3e-3, "pinion"),
                     Catch::Contains("mesh.tip_edge_radius_mm"));

@@ -4,11 +4,13 @@
 #include "analytic/tooth_profile.h"
 #include "tolerance.h"
 #include "util/error.h"
+#include "util/numbers.h"
+
+using gearval::pi;
 
 using namespace gearval::analytic;
 
 namespace {
-constexpr double pi = 3.14159265358979323846;
 
 GearGeometry gear(int z, double c_star) {
   GearPairParameters p;
