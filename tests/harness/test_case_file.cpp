@@ -182,8 +182,9 @@ TEST_CASE("A case name is an identifier: it names a directory inside the output"
   const std::string huge = error_of("[case]\nname = \"" + std::string(1000000, 'a') + "\"\n");
   CHECK(huge.find("is not a case name") != std::string::npos);
   CHECK(huge.size() < 400);  // one readable line, not the megabyte
-  for (const char* good : {"chen2021", "chen2021_c025", "liang-19.48", std::string(64, 'z').c_str()})
-    CHECK(parse_case(gearval::test::complete_case(std::string("[case]\nname = \"") + good + "\"\n"), "ok.toml").name == good);
+  for (const std::string& good : {std::string("chen2021"), std::string("chen2021_c025"), std::string("liang-19.48"),
+                                 std::string(64, 'z')})
+    CHECK(parse_case(gearval::test::complete_case("[case]\nname = \"" + good + "\"\n"), "ok.toml").name == good);
   // A name taken from the file stem is checked too.
   const auto dir = std::filesystem::temp_directory_path() / "gearval_case_name_test";
   std::filesystem::create_directories(dir);
