@@ -534,14 +534,15 @@ std::vector<fs::path> body_images(const JobCache& cache, const Job& job) {
   return out;
 }
 
-// Whether any solve (stage 1) of `name` still has to run: only then are its bodies needed.
-bool solves_pending(const JobCache& cache, const Plan& plan, const std::string& name, bool retry_failed) {
+// The cases with a solve (stage 1) still to run: only they need their bodies.
+std::set<std::string> cases_with_pending_solves(const JobCache& cache, const Plan& plan, bool retry_failed) {
+  std::set<std::string> out;
   for (const Job& j : plan.jobs)
-    if (j.case_name == name && j.stage == 1 &&
+    if (j.stage == 1 && !out.count(j.case_name) &&
         (!fs::exists(cache.entry(j)) || !JobCache::problem(cache.entry(j), j.key, j.outputs).empty()) &&
         (retry_failed || !cache.failure(j)))
-      return true;
-  return false;
+      out.insert(j.case_name);
+  return out;
 }
 
 double free_space_mb(const fs::path& dir) {
@@ -576,36 +577,6 @@ double disk_needed_mb(const Plan& plan, const JobCache& cache, const CampaignOpt
 
 namespace {
 
-int run_campaign_plan(const CampaignOptions& o, const Plan& plan);
-
-}  // namespace
-
-int run_campaign(const CampaignOptions& o) {
-  if (o.executor != "local" && o.executor != "slurm")
-    throw InputError(fmt::format("--executor {}: not one of local, slurm", o.executor));
-  if (!o.dry_run) require_tools();
-  // One campaign per output directory at a time: a second one refuses before it writes anything.
-  std::unique_ptr<FileLock> lock;
-  if (!o.dry_run) {
-    fs::create_directories(o.out);
-    lock = std::make_unique<FileLock>(o.out / "campaign.lock", FileLock::Mode::try_once);
-    if (!lock->held())
-      throw InputError(fmt::format("{}: another campaign is running on this directory ({} is locked): wait for it "
-                                   "to finish, or choose another --out", o.out.string(),
-                                   (o.out / "campaign.lock").string()));
-  }
-  const Plan plan = plan_campaign(o);
-  if (o.dry_run) {
-    for (const auto& j : plan.jobs)
-      std::cout << fmt::format("{}  {}  (~{:.0f} MB)\n", j.key.substr(0, 12), j.label, j.memory_mb);
-    std::cout << fmt::format("{} jobs for {} case(s)\n", plan.jobs.size(), plan.case_names.size());
-    return 0;
-  }
-  return run_campaign_plan(o, plan);
-}
-
-namespace {
-
 // The condensed bodies are the bulk of a campaign (71 MB at level 2 to 552 MB at level 5 for
 // chen2021): once every solve of a case has its result they are deleted (a later solve of the
 // case rebuilds them first).
@@ -634,8 +605,9 @@ int run_campaign_plan(const CampaignOptions& o, const Plan& plan) {
   const JobCache cache(o.out, o.keep_work);
   record_jobs(plan, o.out);
   // Bodies deleted after an earlier run are rebuilt only if a solve of their case has to run.
+  const std::set<std::string> pending = cases_with_pending_solves(cache, plan, o.retry_failed);
   for (const Job& j : plan.jobs) {
-    if (j.kind != "bodies" || !solves_pending(cache, plan, j.case_name, o.retry_failed)) continue;
+    if (j.kind != "bodies" || !pending.count(j.case_name)) continue;
     for (const auto& image : body_images(cache, j))
       if (!fs::exists(image)) {
         std::cerr << fmt::format("campaign: {}: the store image was deleted after an earlier run: rebuilding\n", j.label);
@@ -693,6 +665,30 @@ int run_campaign_plan(const CampaignOptions& o, const Plan& plan) {
 }
 
 }  // namespace
+
+int run_campaign(const CampaignOptions& o) {
+  if (o.executor != "local" && o.executor != "slurm")
+    throw InputError(fmt::format("--executor {}: not one of local, slurm", o.executor));
+  if (!o.dry_run) require_tools();
+  // One campaign per output directory at a time: a second one refuses before it writes anything.
+  std::unique_ptr<FileLock> lock;
+  if (!o.dry_run) {
+    fs::create_directories(o.out);
+    lock = std::make_unique<FileLock>(o.out / "campaign.lock", FileLock::Mode::try_once);
+    if (!lock->held())
+      throw InputError(fmt::format("{}: another campaign is running on this directory ({} is locked): wait for it "
+                                   "to finish, or choose another --out", o.out.string(),
+                                   (o.out / "campaign.lock").string()));
+  }
+  const Plan plan = plan_campaign(o);
+  if (o.dry_run) {
+    for (const auto& j : plan.jobs)
+      std::cout << fmt::format("{}  {}  (~{:.0f} MB)\n", j.key.substr(0, 12), j.label, j.memory_mb);
+    std::cout << fmt::format("{} jobs for {} case(s)\n", plan.jobs.size(), plan.case_names.size());
+    return 0;
+  }
+  return run_campaign_plan(o, plan);
+}
 
 int run_slurm_task(const fs::path& tasks_file, int index) {
   const json doc = json::parse(read_file(tasks_file));

@@ -508,12 +508,13 @@ class PairLayout {
         const Point2 f = own.involute(u);
         return std::hypot(q[0] - f[0], q[1] - f[1]);
       };
-      // Seen from outside, the distance to an involute has one minimum in roll: golden section.
+      // Seen from outside, the distance to an involute has one minimum in roll: bracket it.
       const double gr = 0.6180339887498949;
       double lo = own.involute_roll_min(), hi = own.tip_roll();
       for (int k = 0; k < 60; ++k) {
         const double u1 = hi - gr * (hi - lo), u2 = lo + gr * (hi - lo);
-        (dist(u1) < dist(u2) ? hi : lo) = dist(u1) < dist(u2) ? u2 : u1;
+        if (dist(u1) < dist(u2)) hi = u2;
+        else lo = u1;
       }
       const double u = 0.5 * (lo + hi);
       const Point2 f = own.involute(u), n = own.involute_normal(u);
